@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs symhex on a bundled example (the README's first command).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${SYMHEX_BUILD_DIR:-$here/build}
+"$here/scripts/setup.sh" "$build"
+out="$build/quickstart"
+rm -rf "$out"
+"$build/bin/symhex" info "$build/examples/stack.obj" --out "$out"
+echo "quickstart: outputs in $out: $(cd "$out" && ls | tr '\n' ' ')"

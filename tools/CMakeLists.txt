@@ -1,0 +1,7 @@
+file(GLOB SYMHEX_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/symhex/*.cpp)
+add_executable(symhex_cli ${SYMHEX_CLI_SOURCES})
+set_target_properties(symhex_cli PROPERTIES OUTPUT_NAME symhex RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(symhex_cli PRIVATE symhex nlohmann_json::nlohmann_json)
+target_include_directories(symhex_cli PRIVATE ${PROJECT_SOURCE_DIR}/libsymhex/src)
+target_compile_options(symhex_cli PRIVATE -Wall -Wextra -Wno-unused-parameter)
+install(TARGETS symhex_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
