@@ -30,6 +30,9 @@ struct Component {
   std::string source;  ///< the file it was read from
   int first_line = 0;  ///< 1-based line where it starts in `source` (0 when not line based)
   TriangleMesh mesh;
+  /// 1-based source line of each triangle (OBJ face, OFF face, ASCII STL facet); empty when
+  /// the format has no lines (binary STL) or the mesh was made in memory.
+  std::vector<int> triangle_lines;
 };
 
 struct Assembly {
