@@ -10,6 +10,12 @@ target_include_directories(symhex
           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(symhex PRIVATE CGAL::CGAL Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)
+# zlib: reading compressed VTU (meshio writes vtkZLibDataCompressor by default).
+find_package(ZLIB REQUIRED)
+target_link_libraries(symhex PRIVATE ZLIB::ZLIB)
+# GLPK: the integer program of interval assignment (quadmesh).
+find_library(SYMHEX_GLPK_LIBRARY glpk REQUIRED)
+target_link_libraries(symhex PRIVATE ${SYMHEX_GLPK_LIBRARY})
 if(SYMHEX_WITH_TETGEN)
   target_link_libraries(symhex PRIVATE TetGen::TetGen)
   target_compile_definitions(symhex PUBLIC SYMHEX_WITH_TETGEN=1)

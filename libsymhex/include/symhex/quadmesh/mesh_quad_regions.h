@@ -1,0 +1,67 @@
+#pragma once
+/// @file mesh_quad_regions.h  The 2D all-quad mesher: one QuadMesh over every region of a
+/// planar graph, with every prescribed boundary node kept exactly.
+///
+/// Per region, in order of preference (QuadMeshOptions::allow_*):
+///   - "mapped": one loop with 4 corners (angle ≈ 90°), all other points sides (≈ 180°),
+///     opposite sides with equal counts → transfinite interpolation with the boundary's
+///     own spacing;
+///   - "submapped": one loop whose corners classify as end/side/corner/reversal
+///     (Whiteley et al. 1996) with the loop equations met → a structured grid in the
+///     integer (i, j) plane, interior nodes by a harmonic map;
+///   - "free": any loops, each with an even count → CGAL constrained Delaunay triangulation
+///     on every other boundary node (no boundary node added), each triangle split into 3
+///     quads (the skipped node is the split point of its boundary edge), then smoothing
+///     that never moves a boundary node and never inverts a quad.
+/// A mapped/submapped result with an inverted quad, or worse than the free mesh would be,
+/// falls back to "free" (so every loop is kept even by interval assignment).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "symhex/core/quad_mesh.h"
+#include "symhex/quadmesh/interval_assignment.h"
+#include "symhex/quadmesh/measure_quad_quality.h"
+#include "symhex/quadmesh/quad_mesh_input.h"
+
+namespace symhex {
+
+struct QuadMeshOptions {
+  bool allow_mapped = true;
+  bool allow_submapped = true;
+  /// A corner classifies as end/side/corner/reversal when its interior angle is within
+  /// this of 90°/180°/270°/360° (radians); otherwise the region is not (sub)mappable.
+  double corner_tolerance_rad = 0.7854;
+  int smoothing_iterations = 30;   ///< free regions: passes of constrained smoothing
+  double soft_weight = 2.0;        ///< cost of one interval of violated loop equation
+  IntervalOptions intervals;
+};
+
+struct RegionMeshReport {
+  std::string name;
+  std::string method;              ///< "mapped", "submapped" or "free"
+  std::size_t quads = 0;
+  double min_scaled_jacobian = 0;
+  double min_corner_angle_rad = 0; ///< smallest boundary corner angle α_min of the region
+};
+
+struct QuadMeshResult {
+  /// All regions; region_ids[q] = Region::label of the region of quad q.
+  QuadMesh mesh;
+  /// Per curve, its node indices into mesh.nodes from start to end, endpoints included
+  /// (size = count + 1; a closed curve repeats its first node last).
+  std::vector<std::vector<std::uint32_t>> curve_nodes;
+  std::vector<int> curve_counts;   ///< interval count per curve
+  std::vector<RegionMeshReport> regions;
+  QuadQuality quality;
+};
+
+/// Meshes every region of `input`. Throws InputError on a malformed input (bad index,
+/// an open loop, an outer loop not counter-clockwise, a hole not clockwise, a
+/// self-intersecting or crossing boundary, fewer than 3 points in a loop, a prescribed
+/// node list on a periodic target), GeometryError when interval assignment is infeasible
+/// (the conflicting curves named; e.g. an odd prescribed loop count in a region that
+/// needs the all-quad split) or a region cannot be meshed without an inverted quad.
+QuadMeshResult mesh_quad_regions(const QuadMeshInput& input, const QuadMeshOptions& options = {});
+
+}  // namespace symhex

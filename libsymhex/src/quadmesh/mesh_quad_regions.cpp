@@ -1,0 +1,534 @@
+// The quad mesher's driver: validation, interval assignment over the whole planar graph,
+// one discretisation per curve, then one mesh per region (mapped, submapped or free).
+#include "symhex/quadmesh/mesh_quad_regions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "quadmesh_detail.h"
+#include "symhex/core/error.h"
+#include "symhex/core/tolerance.h"
+
+namespace symhex {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::string curve_name(const QuadMeshInput& in, int c) {
+  const Curve& cv = in.curves[static_cast<std::size_t>(c)];
+  return cv.name.empty() ? "curve " + std::to_string(c) : cv.name;
+}
+std::string region_name(const QuadMeshInput& in, std::size_t r) {
+  const Region& rg = in.regions[r];
+  return rg.name.empty() ? "region " + std::to_string(r) : rg.name;
+}
+
+bool finite(const Vec2& p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+// The polyline of a curve from start to end.
+std::vector<Vec2> curve_polyline(const QuadMeshInput& in, int c) {
+  const Curve& cv = in.curves[static_cast<std::size_t>(c)];
+  std::vector<Vec2> p{in.points[static_cast<std::size_t>(cv.start)]};
+  p.insert(p.end(), cv.shape.begin(), cv.shape.end());
+  p.push_back(in.points[static_cast<std::size_t>(cv.end)]);
+  return p;
+}
+
+double polyline_length(const std::vector<Vec2>& p) {
+  double l = 0;
+  for (std::size_t k = 1; k < p.size(); ++k) l += norm(p[k] - p[k - 1]);
+  return l;
+}
+
+// `count` intervals equally spaced by arc length along the polyline: interior nodes only.
+std::vector<Vec2> place_by_arc_length(const std::vector<Vec2>& p, int count) {
+  std::vector<double> s(p.size(), 0.0);
+  for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + norm(p[k] - p[k - 1]);
+  std::vector<Vec2> out;
+  std::size_t seg = 1;
+  for (int i = 1; i < count; ++i) {
+    double t = s.back() * i / count;
+    while (seg + 1 < p.size() && s[seg] < t) ++seg;
+    double len = s[seg] - s[seg - 1];
+    double f = len > 0 ? (t - s[seg - 1]) / len : 0.0;
+    out.push_back(p[seg - 1] + (p[seg] - p[seg - 1]) * f);
+  }
+  return out;
+}
+
+double signed_area(const std::vector<Vec2>& poly) {
+  double a = 0;
+  for (std::size_t k = 0; k < poly.size(); ++k) a += cross(poly[k], poly[(k + 1) % poly.size()]);
+  return 0.5 * a;
+}
+
+int orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
+  double d = cross(b - a, c - a);
+  return (d > 0) - (d < 0);
+}
+
+bool on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+// Do segments ab and cd intersect anywhere other than at a shared endpoint?
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  bool shared = a == c || a == d || b == c || b == d;
+  int o1 = orientation(a, b, c), o2 = orientation(a, b, d), o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (shared) {
+    // Only a collinear overlap beyond the shared point counts.
+    if (o1 != 0 || o2 != 0) return false;
+    Vec2 s = (a == c || a == d) ? a : b;
+    Vec2 u = (s == a ? b : a) - s, v = ((s == c) ? d : c) - s;
+    return dot(u, v) > 0;
+  }
+  if (o1 != o2 && o3 != o4) return true;
+  if (o1 == 0 && on_segment(a, b, c)) return true;
+  if (o2 == 0 && on_segment(a, b, d)) return true;
+  if (o3 == 0 && on_segment(c, d, a)) return true;
+  if (o4 == 0 && on_segment(c, d, b)) return true;
+  return false;
+}
+
+struct Segment {
+  Vec2 a, b;
+  int loop;
+};
+
+// Throws InputError naming the first crossing found among the region's boundary segments.
+void check_simple(const std::vector<Segment>& segs, const std::string& where) {
+  std::vector<std::size_t> order(segs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto xmin = [&](std::size_t i) { return std::min(segs[i].a.x, segs[i].b.x); };
+  auto xmax = [&](std::size_t i) { return std::max(segs[i].a.x, segs[i].b.x); };
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return xmin(i) < xmin(j) || (xmin(i) == xmin(j) && i < j); });
+  for (std::size_t u = 0; u < order.size(); ++u) {
+    const Segment& s = segs[order[u]];
+    double ylo = std::min(s.a.y, s.b.y), yhi = std::max(s.a.y, s.b.y);
+    for (std::size_t w = u + 1; w < order.size() && xmin(order[w]) <= xmax(order[u]); ++w) {
+      const Segment& t = segs[order[w]];
+      if (std::max(t.a.y, t.b.y) < ylo || std::min(t.a.y, t.b.y) > yhi) continue;
+      if (segments_cross(s.a, s.b, t.a, t.b)) {
+        std::ostringstream m;
+        m.precision(17);
+        m << where << ": boundary is self-intersecting (segment (" << s.a.x << ", " << s.a.y << ")-(" << s.b.x
+          << ", " << s.b.y << ") crosses (" << t.a.x << ", " << t.a.y << ")-(" << t.b.x << ", " << t.b.y << "))";
+        throw InputError(m.str());
+      }
+    }
+  }
+}
+
+// Interior angle at b of the boundary a -> b -> c walked with the region on the left.
+double interior_angle(const Vec2& a, const Vec2& b, const Vec2& c) {
+  Vec2 u = b - a, v = c - b;
+  double turn = std::atan2(cross(u, v), dot(u, v));
+  return kPi - turn;
+}
+
+Vec2 rotate(const Vec2& p, const Vec2& centre, double angle) {
+  double c = std::cos(angle), s = std::sin(angle);
+  Vec2 d = p - centre;
+  return {centre.x + c * d.x - s * d.y, centre.y + s * d.x + c * d.y};
+}
+
+// Per region: whether it is a (sub)mapping candidate and the index direction of each use.
+struct RegionPlan {
+  bool structured = false;
+  bool mapped = false;               // 4 ends, all else sides
+  std::vector<int> dirs;             // per curve use of loop 0
+  std::vector<int> loop_equations;   // indices into the interval constraints
+  double alpha_min = kPi;
+};
+
+}  // namespace
+
+QuadMeshInput make_polygon_input(const std::vector<Vec2>& outer, const std::vector<std::vector<Vec2>>& holes,
+                                 double size) {
+  QuadMeshInput in;
+  in.size = size;
+  Region region;
+  auto add_loop = [&](const std::vector<Vec2>& loop) {
+    const int first = static_cast<int>(in.points.size());
+    const int n = static_cast<int>(loop.size());
+    std::vector<CurveRef> refs;
+    for (int k = 0; k < n; ++k) {
+      in.points.push_back(loop[static_cast<std::size_t>(k)]);
+      Curve c;
+      c.start = first + k;
+      c.end = first + (k + 1) % std::max(n, 1);
+      refs.push_back({static_cast<int>(in.curves.size()), false});
+      in.curves.push_back(c);
+    }
+    region.loops.push_back(refs);
+  };
+  add_loop(outer);
+  for (const auto& h : holes) add_loop(h);
+  in.regions.push_back(region);
+  return in;
+}
+
+QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions& options) {
+  if (!(in.size > 0) || !std::isfinite(in.size)) throw InputError("quadmesh: size must be a positive number");
+  const int np = static_cast<int>(in.points.size());
+  const int nc = static_cast<int>(in.curves.size());
+  BBox box;
+  for (int p = 0; p < np; ++p) {
+    const Vec2& v = in.points[static_cast<std::size_t>(p)];
+    if (!finite(v)) throw InputError("quadmesh: point " + std::to_string(p) + " is not finite");
+    box.extend({v.x, v.y, 0});
+  }
+  const Tolerance tol(box);
+  // --- curves ---
+  std::vector<std::vector<Vec2>> poly(static_cast<std::size_t>(nc));
+  std::vector<double> length(static_cast<std::size_t>(nc));
+  for (int c = 0; c < nc; ++c) {
+    const Curve& cv = in.curves[static_cast<std::size_t>(c)];
+    const std::string nm = "quadmesh: " + curve_name(in, c);
+    if (cv.start < 0 || cv.start >= np || cv.end < 0 || cv.end >= np)
+      throw InputError(nm + ": point index out of range");
+    for (const Vec2& v : cv.shape)
+      if (!finite(v)) throw InputError(nm + ": shape point is not finite");
+    for (const Vec2& v : cv.nodes)
+      if (!finite(v)) throw InputError(nm + ": prescribed node is not finite");
+    if (cv.mode == CurveMode::kIntervals && cv.intervals < 1) throw InputError(nm + ": prescribed interval count must be >= 1");
+    if (cv.start == cv.end && cv.shape.size() < 2) throw InputError(nm + ": a closed curve needs at least 2 shape points");
+    poly[static_cast<std::size_t>(c)] = curve_polyline(in, c);
+    length[static_cast<std::size_t>(c)] = polyline_length(poly[static_cast<std::size_t>(c)]);
+    if (!(length[static_cast<std::size_t>(c)] > tol.floor_abs())) throw InputError(nm + ": zero length");
+  }
+  std::vector<double> curve_size(static_cast<std::size_t>(nc), 0.0);
+  for (int c = 0; c < nc; ++c) curve_size[static_cast<std::size_t>(c)] = in.curves[static_cast<std::size_t>(c)].size;
+  // --- regions: closure, orientation, simplicity ---
+  const std::size_t nr = in.regions.size();
+  std::vector<RegionPlan> plans(nr);
+  for (std::size_t r = 0; r < nr; ++r) {
+    const Region& rg = in.regions[r];
+    const std::string where = "quadmesh: " + region_name(in, r);
+    if (rg.loops.empty()) throw InputError(where + ": no boundary loop");
+    std::vector<Segment> segs;
+    double alpha_min = kPi;
+    for (std::size_t l = 0; l < rg.loops.size(); ++l) {
+      const auto& loop = rg.loops[l];
+      if (loop.empty()) throw InputError(where + ": empty loop " + std::to_string(l));
+      std::vector<Vec2> geom;
+      for (std::size_t k = 0; k < loop.size(); ++k) {
+        const CurveRef& a = loop[k];
+        if (a.curve < 0 || a.curve >= nc) throw InputError(where + ": curve index " + std::to_string(a.curve) + " out of range");
+        const CurveRef& b = loop[(k + 1) % loop.size()];
+        if (b.curve < 0 || b.curve >= nc) throw InputError(where + ": curve index " + std::to_string(b.curve) + " out of range");
+        const Curve& ca = in.curves[static_cast<std::size_t>(a.curve)];
+        const Curve& cb = in.curves[static_cast<std::size_t>(b.curve)];
+        int a_end = a.reversed ? ca.start : ca.end, b_start = b.reversed ? cb.end : cb.start;
+        if (a_end != b_start)
+          throw InputError(where + ": loop " + std::to_string(l) + " is open between " + curve_name(in, a.curve) +
+                           " and " + curve_name(in, b.curve));
+        std::vector<Vec2> p = poly[static_cast<std::size_t>(a.curve)];
+        if (a.reversed) std::reverse(p.begin(), p.end());
+        geom.insert(geom.end(), p.begin(), p.end() - 1);
+        double& cs = curve_size[static_cast<std::size_t>(a.curve)];
+        if (rg.size > 0 && !(ca.size > 0)) cs = cs > 0 ? std::min(cs, rg.size) : rg.size;
+      }
+      if (geom.size() < 3)
+        throw InputError(where + ": loop " + std::to_string(l) + " has fewer than 3 points");
+      double area = signed_area(geom);
+      if (l == 0 && !(area > 0))
+        throw InputError(where + ": outer loop is clockwise (or has no area); expected counter-clockwise");
+      if (l > 0 && !(area < 0))
+        throw InputError(where + ": hole " + std::to_string(l - 1) + " is counter-clockwise (or has no area); expected clockwise");
+      for (std::size_t k = 0; k < geom.size(); ++k) {
+        const Vec2& a = geom[(k + geom.size() - 1) % geom.size()];
+        const Vec2& b = geom[k];
+        const Vec2& c = geom[(k + 1) % geom.size()];
+        if (a == b || b == c) throw InputError(where + ": repeated point in loop " + std::to_string(l));
+        alpha_min = std::min(alpha_min, interior_angle(a, b, c));
+        segs.push_back({b, c, static_cast<int>(l)});
+      }
+    }
+    check_simple(segs, where);
+    plans[r].alpha_min = alpha_min;
+  }
+  // --- interval problem ---
+  IntervalProblem prob;
+  std::vector<int> fixed(static_cast<std::size_t>(nc), 0);
+  for (int c = 0; c < nc; ++c) {
+    const Curve& cv = in.curves[static_cast<std::size_t>(c)];
+    IntervalCurve ic;
+    ic.name = curve_name(in, c);
+    double h = curve_size[static_cast<std::size_t>(c)] > 0 ? curve_size[static_cast<std::size_t>(c)] : in.size;
+    ic.target = std::max(length[static_cast<std::size_t>(c)] / h, 1.0);
+    ic.min = cv.start == cv.end ? 3 : 1;
+    prob.curves.push_back(ic);
+    if (cv.mode == CurveMode::kIntervals) fixed[static_cast<std::size_t>(c)] = cv.intervals;
+    if (cv.mode == CurveMode::kNodes) fixed[static_cast<std::size_t>(c)] = static_cast<int>(cv.nodes.size()) + 1;
+    if (fixed[static_cast<std::size_t>(c)] > 0) {
+      std::string what = cv.mode == CurveMode::kNodes ? "prescribed nodes" : "prescribed count";
+      prob.constraints.push_back(make_fixed(c, fixed[static_cast<std::size_t>(c)],
+                                            what + ": " + ic.name + " = " + std::to_string(fixed[static_cast<std::size_t>(c)])));
+    }
+  }
+  for (const PeriodicPair& pp : in.periodic) {
+    if (pp.source_curve < 0 || pp.source_curve >= nc || pp.target_curve < 0 || pp.target_curve >= nc || pp.source_curve == pp.target_curve)
+      throw InputError("quadmesh: periodic pair with a bad curve index");
+    if (in.curves[static_cast<std::size_t>(pp.target_curve)].mode == CurveMode::kNodes)
+      throw InputError("quadmesh: " + curve_name(in, pp.target_curve) + ": a periodic target cannot have prescribed nodes");
+    prob.constraints.push_back(make_equal(pp.source_curve, pp.target_curve,
+                                          "periodic: " + curve_name(in, pp.source_curve) + " = " + curve_name(in, pp.target_curve)));
+  }
+  for (const CurveCountLink& link : in.links) {
+    for (int c : link.curves)
+      if (c < 0 || c >= nc) throw InputError("quadmesh: constraint with curve index " + std::to_string(c) + " out of range");
+    auto names = [&] {
+      std::string s;
+      for (std::size_t k = 0; k < link.curves.size(); ++k) s += (k ? ", " : "") + curve_name(in, link.curves[k]);
+      return s;
+    };
+    switch (link.kind) {
+      case CurveCountLink::Kind::kEqual:
+        for (std::size_t k = 1; k < link.curves.size(); ++k)
+          prob.constraints.push_back(make_equal(link.curves[0], link.curves[k], "equal: " + names()));
+        break;
+      case CurveCountLink::Kind::kDivisible:
+        if (link.value < 1) throw InputError("quadmesh: divisibility constraint needs a value >= 1");
+        for (int c : link.curves)
+          prob.constraints.push_back(make_divisible(c, link.value, "divisible by " + std::to_string(link.value) + ": " + curve_name(in, c)));
+        break;
+      case CurveCountLink::Kind::kRatio:
+        if (link.curves.size() != 2 || link.value < 1) throw InputError("quadmesh: ratio constraint needs 2 curves and a value >= 1");
+        prob.constraints.push_back(make_ratio(link.curves[0], link.curves[1], link.value,
+                                              "ratio " + std::to_string(link.value) + ": " + names()));
+        break;
+      case CurveCountLink::Kind::kEvenSum:
+        prob.constraints.push_back(make_even_sum(link.curves, "even sum: " + names()));
+        break;
+    }
+  }
+  for (std::size_t r = 0; r < nr; ++r) {
+    const Region& rg = in.regions[r];
+    for (std::size_t l = 0; l < rg.loops.size(); ++l) {
+      std::vector<int> cs;
+      for (const CurveRef& ref : rg.loops[l]) cs.push_back(ref.curve);
+      std::string lab = region_name(in, r) + (l == 0 ? " outer loop" : " hole " + std::to_string(l - 1)) +
+                        ": even count (all-quad split)";
+      prob.constraints.push_back(make_even_sum(cs, lab));
+      // The triangle split needs 3 coarse nodes per loop: raise free curves' minima.
+      int sum = 0;
+      std::vector<int> free_curves;
+      for (int c : cs) {
+        if (fixed[static_cast<std::size_t>(c)] > 0) sum += fixed[static_cast<std::size_t>(c)];
+        else { sum += prob.curves[static_cast<std::size_t>(c)].min; free_curves.push_back(c); }
+      }
+      for (std::size_t k = 0; sum < 6 && !free_curves.empty(); k = (k + 1) % free_curves.size()) {
+        prob.curves[static_cast<std::size_t>(free_curves[k])].min++;
+        ++sum;
+      }
+    }
+    // (Sub)mapping candidates: one loop; corners classified from the curve end tangents.
+    if (rg.loops.size() != 1 || !(options.allow_mapped || options.allow_submapped)) continue;
+    const auto& loop = rg.loops[0];
+    const std::size_t m = loop.size();
+    auto tangent_in = [&](const CurveRef& ref) {  // direction arriving at the use's end
+      const auto& p = poly[static_cast<std::size_t>(ref.curve)];
+      return ref.reversed ? p[0] - p[1] : p[p.size() - 1] - p[p.size() - 2];
+    };
+    auto tangent_out = [&](const CurveRef& ref) {
+      const auto& p = poly[static_cast<std::size_t>(ref.curve)];
+      return ref.reversed ? p[p.size() - 2] - p[p.size() - 1] : p[1] - p[0];
+    };
+    std::vector<int> turn(m);
+    bool ok = true;
+    int ends = 0, total = 0;
+    for (std::size_t k = 0; k < m && ok; ++k) {
+      Vec2 u = tangent_in(loop[(k + m - 1) % m]), v = tangent_out(loop[k]);
+      double t = std::atan2(cross(u, v), dot(u, v));  // left turn, (-π, π]
+      int q = static_cast<int>(std::lround(t / (kPi / 2)));
+      if (std::abs(t - q * kPi / 2) > options.corner_tolerance_rad) ok = false;
+      if (q == -2 && t > 0) q = 2;
+      if (q == 2) ok = false;  // a cusp: not a corner type
+      turn[k] = q;
+      total += q;
+      ends += q == 1;
+    }
+    if (!ok || total != 4) continue;
+    RegionPlan& plan = plans[r];
+    plan.dirs.assign(m, 0);
+    // Start the directions at a junction that turns, so each side begins there.
+    int d = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (k > 0) d = (d + turn[k] + 4) % 4;
+      plan.dirs[k] = d;
+    }
+    plan.mapped = ends == 4 && total == 4;
+    if (plan.mapped ? !options.allow_mapped : !options.allow_submapped) continue;
+    plan.structured = true;
+    std::vector<int> plus_i, minus_i, plus_j, minus_j;
+    for (std::size_t k = 0; k < m; ++k) {
+      int c = loop[k].curve;
+      (plan.dirs[k] == 0 ? plus_i : plan.dirs[k] == 1 ? plus_j : plan.dirs[k] == 2 ? minus_i : minus_j).push_back(c);
+    }
+    const std::string nm = region_name(in, r);
+    plan.loop_equations.push_back(static_cast<int>(prob.constraints.size()));
+    prob.constraints.push_back(make_loop_equation(plus_i, minus_i, false, nm + ": loop equation i"));
+    prob.constraints.back().weight = options.soft_weight;
+    plan.loop_equations.push_back(static_cast<int>(prob.constraints.size()));
+    prob.constraints.push_back(make_loop_equation(plus_j, minus_j, false, nm + ": loop equation j"));
+    prob.constraints.back().weight = options.soft_weight;
+  }
+  const IntervalSolution sol = solve_intervals(prob, options.intervals);
+  for (int v : sol.violated_soft)
+    for (auto& plan : plans)
+      if (std::find(plan.loop_equations.begin(), plan.loop_equations.end(), v) != plan.loop_equations.end())
+        plan.structured = false;
+  // --- discretise every curve once ---
+  QuadMeshResult res;
+  res.curve_counts = sol.counts;
+  std::vector<Vec2>& nodes = res.mesh.nodes;
+  std::vector<std::int64_t> point_node(static_cast<std::size_t>(np), -1);
+  for (int c = 0; c < nc; ++c) {
+    for (int p : {in.curves[static_cast<std::size_t>(c)].start, in.curves[static_cast<std::size_t>(c)].end}) {
+      if (point_node[static_cast<std::size_t>(p)] < 0) {
+        point_node[static_cast<std::size_t>(p)] = static_cast<std::int64_t>(nodes.size());
+        nodes.push_back(in.points[static_cast<std::size_t>(p)]);
+      }
+    }
+  }
+  // Order: periodic targets after their sources (chains resolved by repetition).
+  std::vector<const PeriodicPair*> target_of(static_cast<std::size_t>(nc), nullptr);
+  for (const PeriodicPair& pp : in.periodic) {
+    if (target_of[static_cast<std::size_t>(pp.target_curve)]) throw InputError("quadmesh: " + curve_name(in, pp.target_curve) + " is the target of two periodic pairs");
+    target_of[static_cast<std::size_t>(pp.target_curve)] = &pp;
+  }
+  std::vector<std::vector<Vec2>> interior(static_cast<std::size_t>(nc));
+  std::vector<char> done(static_cast<std::size_t>(nc), 0);
+  const double match_tol = std::max(1e3 * tol.floor_abs(), 1e-9 * tol.diagonal());
+  for (int sweep = 0, left = nc; left > 0; ++sweep) {
+    if (sweep > nc) throw InputError("quadmesh: periodic pairs form a cycle");
+    for (int c = 0; c < nc; ++c) {
+      if (done[static_cast<std::size_t>(c)]) continue;
+      const Curve& cv = in.curves[static_cast<std::size_t>(c)];
+      const int count = sol.counts[static_cast<std::size_t>(c)];
+      if (const PeriodicPair* pp = target_of[static_cast<std::size_t>(c)]) {
+        if (!done[static_cast<std::size_t>(pp->source_curve)]) continue;
+        const Curve& sc = in.curves[static_cast<std::size_t>(pp->source_curve)];
+        Vec2 s0 = rotate(in.points[static_cast<std::size_t>(sc.start)], pp->centre, pp->angle_rad);
+        Vec2 s1 = rotate(in.points[static_cast<std::size_t>(sc.end)], pp->centre, pp->angle_rad);
+        if (norm(s0 - in.points[static_cast<std::size_t>(cv.start)]) > match_tol ||
+            norm(s1 - in.points[static_cast<std::size_t>(cv.end)]) > match_tol)
+          throw InputError("quadmesh: periodic pair " + curve_name(in, pp->source_curve) + " -> " + curve_name(in, c) +
+                           ": the rotated source endpoints are not the target endpoints");
+        for (const Vec2& p : interior[static_cast<std::size_t>(pp->source_curve)])
+          interior[static_cast<std::size_t>(c)].push_back(rotate(p, pp->centre, pp->angle_rad));
+      } else if (cv.mode == CurveMode::kNodes) {
+        interior[static_cast<std::size_t>(c)] = cv.nodes;
+      } else {
+        interior[static_cast<std::size_t>(c)] = place_by_arc_length(poly[static_cast<std::size_t>(c)], count);
+      }
+      done[static_cast<std::size_t>(c)] = 1;
+      --left;
+    }
+  }
+  res.curve_nodes.resize(static_cast<std::size_t>(nc));
+  for (int c = 0; c < nc; ++c) {
+    const Curve& cv = in.curves[static_cast<std::size_t>(c)];
+    auto& cn = res.curve_nodes[static_cast<std::size_t>(c)];
+    cn.push_back(static_cast<std::uint32_t>(point_node[static_cast<std::size_t>(cv.start)]));
+    for (const Vec2& p : interior[static_cast<std::size_t>(c)]) {
+      cn.push_back(static_cast<std::uint32_t>(nodes.size()));
+      nodes.push_back(p);
+    }
+    cn.push_back(static_cast<std::uint32_t>(point_node[static_cast<std::size_t>(cv.end)]));
+  }
+  // --- regions ---
+  for (std::size_t r = 0; r < nr; ++r) {
+    const Region& rg = in.regions[r];
+    const RegionPlan& plan = plans[r];
+    detail::RegionBoundary boundary;
+    std::vector<int> curve_offset;  // fine position of each use of loop 0
+    for (std::size_t l = 0; l < rg.loops.size(); ++l) {
+      std::vector<std::uint32_t> fine;
+      for (const CurveRef& ref : rg.loops[l]) {
+        if (l == 0) curve_offset.push_back(static_cast<int>(fine.size()));
+        std::vector<std::uint32_t> cn = res.curve_nodes[static_cast<std::size_t>(ref.curve)];
+        if (ref.reversed) std::reverse(cn.begin(), cn.end());
+        fine.insert(fine.end(), cn.begin(), cn.end() - 1);
+      }
+      boundary.loops.push_back(fine);
+    }
+    const std::size_t node_mark = nodes.size();
+    std::vector<Quad> quads;
+    std::string method;
+    double best = -2;
+    if (plan.structured) {
+      const auto& fine = boundary.loops[0];
+      if (plan.mapped) {
+        std::vector<int> corners;
+        for (std::size_t k = 0; k < plan.dirs.size(); ++k)
+          if (plan.dirs[k] != plan.dirs[(k + plan.dirs.size() - 1) % plan.dirs.size()])
+            corners.push_back(curve_offset[k]);
+        quads = detail::mesh_mapped_region(nodes, fine, corners);
+        method = "mapped";
+      } else {
+        std::vector<int> dirs;
+        for (std::size_t k = 0; k < rg.loops[0].size(); ++k) {
+          int len = static_cast<int>(res.curve_nodes[static_cast<std::size_t>(rg.loops[0][k].curve)].size()) - 1;
+          dirs.insert(dirs.end(), static_cast<std::size_t>(len), plan.dirs[k]);
+        }
+        if (detail::mesh_submapped_region(nodes, fine, dirs, quads)) method = "submapped";
+      }
+      for (const Quad& q : quads) best = std::min(best < -1.5 ? 1.0 : best, detail::quad_scaled_jacobian(nodes, q));
+      if (method.empty() || quads.empty()) best = -2;
+    }
+    // A poor structured mesh loses against the free mesh.
+    if (best < 0.3) {
+      std::vector<Vec2> keep_nodes;
+      std::vector<Quad> keep_quads;
+      std::string keep_method = method;
+      if (best > 0) {
+        keep_nodes.assign(nodes.begin() + static_cast<std::ptrdiff_t>(node_mark), nodes.end());
+        keep_quads = quads;
+      }
+      nodes.resize(node_mark);
+      const double h = rg.size > 0 ? rg.size : in.size;
+      std::vector<Quad> fq;
+      try {
+        fq = detail::mesh_free_region(nodes, boundary, h);
+        detail::smooth_quads(nodes, fq, static_cast<std::uint32_t>(node_mark), options.smoothing_iterations);
+      } catch (const GeometryError& e) {
+        if (best <= 0) throw GeometryError("quadmesh: " + region_name(in, r) + ": " + e.what());
+        fq.clear();
+      }
+      double fbest = fq.empty() ? -2 : 1.0;
+      for (const Quad& q : fq) fbest = std::min(fbest, detail::quad_scaled_jacobian(nodes, q));
+      if (fbest >= best) {
+        quads = fq;
+        method = "free";
+        best = fbest;
+      } else {
+        nodes.resize(node_mark);
+        nodes.insert(nodes.end(), keep_nodes.begin(), keep_nodes.end());
+        quads = keep_quads;
+        method = keep_method;
+      }
+    }
+    if (best <= 0)
+      throw GeometryError("quadmesh: " + region_name(in, r) + ": cannot mesh without an inverted quad (min scaled Jacobian " +
+                          std::to_string(best) + ")");
+    RegionMeshReport rep;
+    rep.name = region_name(in, r);
+    rep.method = method;
+    rep.quads = quads.size();
+    rep.min_scaled_jacobian = best;
+    rep.min_corner_angle_rad = plan.alpha_min;
+    res.regions.push_back(rep);
+    res.mesh.quads.insert(res.mesh.quads.end(), quads.begin(), quads.end());
+    res.mesh.region_ids.insert(res.mesh.region_ids.end(), quads.size(), rg.label);
+  }
+  res.quality = measure_quad_quality(res.mesh);
+  return res;
+}
+
+}  // namespace symhex

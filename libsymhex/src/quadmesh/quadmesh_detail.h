@@ -1,0 +1,41 @@
+#pragma once
+// Internals of the quad mesher shared by its translation units.
+#include <cstdint>
+#include <vector>
+
+#include "symhex/core/quad_mesh.h"
+
+namespace symhex::detail {
+
+// A region's boundary as loops of node indices into `nodes` (closed, first node not
+// repeated): loops[0] counter-clockwise, holes clockwise. Meshers append their interior
+// nodes to `nodes` and return quads (counter-clockwise) over global indices.
+struct RegionBoundary {
+  std::vector<std::vector<std::uint32_t>> loops;
+};
+
+// Transfinite interpolation of a four-sided loop whose sides start at loop positions
+// corner[0..3] (increasing, cyclic). Opposite sides must have equal counts.
+std::vector<Quad> mesh_mapped_region(std::vector<Vec2>& nodes, const std::vector<std::uint32_t>& loop,
+                                     const std::vector<int>& corners);
+
+// Submapping of a one-loop region: dirs[k] in {0,1,2,3} (+i, +j, -i, -j) is the index
+// direction of the edge loop[k] -> loop[k+1]. Returns false (nodes untouched) when the
+// index polygon is not simple or does not close.
+bool mesh_submapped_region(std::vector<Vec2>& nodes, const std::vector<std::uint32_t>& loop,
+                           const std::vector<int>& dirs, std::vector<Quad>& quads);
+
+// All-quad mesh of any region whose loops all have an even node count: CDT on every
+// other boundary node, 3 quads per triangle. Throws GeometryError when the coarse
+// boundary would cross itself.
+std::vector<Quad> mesh_free_region(std::vector<Vec2>& nodes, const RegionBoundary& boundary, double size);
+
+// Moves nodes with index >= first_free only, never inverting a quad and never lowering
+// the smallest scaled Jacobian of the quads around the moved node.
+void smooth_quads(std::vector<Vec2>& nodes, const std::vector<Quad>& quads, std::uint32_t first_free,
+                  int iterations);
+
+// Scaled Jacobian of one quad over raw node positions.
+double quad_scaled_jacobian(const std::vector<Vec2>& nodes, const Quad& q);
+
+}  // namespace symhex::detail

@@ -1,0 +1,233 @@
+// Interval assignment as a small integer program solved with GLPK; a deletion filter over
+// the hard constraints names an irreducible conflicting subset when it is infeasible.
+#include <glpk.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "symhex/core/error.h"
+#include "symhex/quadmesh/interval_assignment.h"
+
+namespace symhex {
+
+namespace {
+
+struct GlpkSolve {
+  bool feasible = false;
+  std::vector<int> counts;
+  double objective = 0;
+};
+
+// Builds and solves the IP with the given hard constraints active (all soft constraints
+// are always present: they cannot make the problem infeasible).
+GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bool with_objective,
+                   const IntervalOptions& options) {
+  glp_prob* lp = glp_create_prob();
+  glp_set_obj_dir(lp, GLP_MIN);
+  const int n = static_cast<int>(p.curves.size());
+  // Columns: n counts, n deviations, then per constraint an integer multiplier (modulus)
+  // and, for soft ones, two slacks.
+  int col = glp_add_cols(lp, 2 * n);
+  for (int i = 0; i < n; ++i) {
+    const IntervalCurve& c = p.curves[static_cast<std::size_t>(i)];
+    glp_set_col_kind(lp, col + i, GLP_IV);
+    glp_set_col_bnds(lp, col + i, GLP_LO, std::max(0, c.min), 0);
+    glp_set_col_bnds(lp, col + n + i, GLP_LO, 0, 0);
+    double t = std::max(c.target, 1e-3);
+    glp_set_obj_coef(lp, col + n + i, with_objective ? c.weight / t : 0.0);
+  }
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0};
+  auto add_row = [&](const std::vector<std::pair<int, double>>& terms, int type, double lo, double hi) {
+    int r = glp_add_rows(lp, 1);
+    glp_set_row_bnds(lp, r, type, lo, hi);
+    for (auto& [c, v] : terms) {
+      ia.push_back(r);
+      ja.push_back(c);
+      ar.push_back(v);
+    }
+  };
+  for (int i = 0; i < n; ++i) {
+    double t = p.curves[static_cast<std::size_t>(i)].target;
+    add_row({{col + n + i, 1.0}, {col + i, -1.0}}, GLP_LO, -t, 0);  // d >= t - n
+    add_row({{col + n + i, 1.0}, {col + i, 1.0}}, GLP_LO, t, 0);    // d >= n - t
+  }
+  for (std::size_t k = 0; k < p.constraints.size(); ++k) {
+    const IntervalConstraint& c = p.constraints[k];
+    if (c.hard && !active[k]) continue;
+    std::vector<std::pair<int, double>> terms;
+    // Merge repeated curves so GLPK never sees a duplicate (row, column) entry.
+    std::vector<std::pair<int, double>> merged;
+    for (std::size_t j = 0; j < c.curves.size(); ++j) {
+      int cc = col + c.curves[j];
+      auto it = std::find_if(merged.begin(), merged.end(), [&](auto& e) { return e.first == cc; });
+      if (it == merged.end()) merged.emplace_back(cc, c.coefficients[j]);
+      else it->second += c.coefficients[j];
+    }
+    for (auto& e : merged)
+      if (e.second != 0) terms.push_back(e);
+    if (c.modulus > 0) {
+      int m = glp_add_cols(lp, 1);
+      glp_set_col_kind(lp, m, GLP_IV);
+      glp_set_col_bnds(lp, m, GLP_FR, 0, 0);
+      terms.emplace_back(m, -static_cast<double>(c.modulus));
+    }
+    if (!c.hard) {
+      int s = glp_add_cols(lp, 2);
+      glp_set_col_bnds(lp, s, GLP_LO, 0, 0);
+      glp_set_col_bnds(lp, s + 1, GLP_LO, 0, 0);
+      glp_set_obj_coef(lp, s, with_objective ? c.weight : 0.0);
+      glp_set_obj_coef(lp, s + 1, with_objective ? c.weight : 0.0);
+      terms.emplace_back(s, -1.0);
+      terms.emplace_back(s + 1, 1.0);
+    }
+    add_row(terms, GLP_FX, c.value, c.value);
+  }
+  glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_iocp parm;
+  glp_init_iocp(&parm);
+  parm.presolve = GLP_ON;
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.tm_lim = static_cast<int>(options.time_limit_s * 1000);
+  parm.mip_gap = 1e-6;
+  int ret = glp_intopt(lp, &parm);
+  GlpkSolve out;
+  int status = glp_mip_status(lp);
+  if ((ret == 0 || ret == GLP_ETMLIM) && (status == GLP_OPT || status == GLP_FEAS)) {
+    out.feasible = true;
+    out.objective = glp_mip_obj_val(lp);
+    for (int i = 0; i < n; ++i) out.counts.push_back(static_cast<int>(std::lround(glp_mip_col_val(lp, col + i))));
+  } else if (ret != 0 && ret != GLP_ENOPFS && ret != GLP_ENODFS && ret != GLP_ETMLIM) {
+    glp_delete_prob(lp);
+    throw InternalError("interval assignment: GLPK failed with code " + std::to_string(ret));
+  }
+  glp_delete_prob(lp);
+  return out;
+}
+
+bool holds(const IntervalConstraint& c, const std::vector<int>& counts) {
+  long long s = 0;
+  for (std::size_t j = 0; j < c.curves.size(); ++j)
+    s += static_cast<long long>(c.coefficients[j]) * counts[static_cast<std::size_t>(c.curves[j])];
+  s -= c.value;
+  if (c.modulus > 0) return s % c.modulus == 0;
+  return s == 0;
+}
+
+std::string describe(const IntervalProblem& p, const IntervalConstraint& c) {
+  if (!c.label.empty()) return c.label;
+  std::ostringstream o;
+  for (std::size_t j = 0; j < c.curves.size(); ++j) {
+    if (j) o << " + ";
+    o << c.coefficients[j] << "·" << p.curves[static_cast<std::size_t>(c.curves[j])].name;
+  }
+  o << " = " << c.value;
+  if (c.modulus > 0) o << " (mod " << c.modulus << ")";
+  return o.str();
+}
+
+}  // namespace
+
+IntervalSolution solve_intervals(const IntervalProblem& problem, const IntervalOptions& options) {
+  const int n = static_cast<int>(problem.curves.size());
+  for (std::size_t k = 0; k < problem.constraints.size(); ++k) {
+    const IntervalConstraint& c = problem.constraints[k];
+    if (c.curves.size() != c.coefficients.size())
+      throw InputError("interval constraint " + std::to_string(k) + ": curves and coefficients differ in size");
+    for (int v : c.curves)
+      if (v < 0 || v >= n) throw InputError("interval constraint " + std::to_string(k) + ": curve " +
+                                            std::to_string(v) + " out of range");
+    if (c.modulus < 0) throw InputError("interval constraint " + std::to_string(k) + ": negative modulus");
+  }
+  IntervalSolution sol;
+  if (n == 0) return sol;
+  std::vector<char> active(problem.constraints.size(), 1);
+  GlpkSolve s = run_glpk(problem, active, true, options);
+  if (!s.feasible) {
+    // Deletion filter: drop each hard constraint in turn; keep it dropped while the rest
+    // stays infeasible. What survives is an irreducible infeasible subset.
+    for (std::size_t k = 0; k < problem.constraints.size(); ++k) {
+      if (!problem.constraints[k].hard) continue;
+      active[k] = 0;
+      if (run_glpk(problem, active, false, options).feasible) active[k] = 1;
+    }
+    std::ostringstream msg;
+    std::set<int> curves;
+    msg << "interval assignment infeasible: conflicting constraints";
+    for (std::size_t k = 0; k < problem.constraints.size(); ++k) {
+      if (!problem.constraints[k].hard || !active[k]) continue;
+      msg << " [" << describe(problem, problem.constraints[k]) << "]";
+      curves.insert(problem.constraints[k].curves.begin(), problem.constraints[k].curves.end());
+    }
+    msg << " on curves";
+    bool first = true;
+    for (int c : curves) {
+      msg << (first ? " " : ", ") << problem.curves[static_cast<std::size_t>(c)].name;
+      first = false;
+    }
+    throw GeometryError(msg.str());
+  }
+  sol.counts = s.counts;
+  sol.objective = s.objective;
+  for (std::size_t k = 0; k < problem.constraints.size(); ++k)
+    if (!problem.constraints[k].hard && !holds(problem.constraints[k], sol.counts))
+      sol.violated_soft.push_back(static_cast<int>(k));
+  return sol;
+}
+
+IntervalConstraint make_equal(int a, int b, const std::string& label) {
+  IntervalConstraint c;
+  c.curves = {a, b};
+  c.coefficients = {1, -1};
+  c.label = label;
+  return c;
+}
+
+IntervalConstraint make_fixed(int curve, int count, const std::string& label) {
+  IntervalConstraint c;
+  c.curves = {curve};
+  c.coefficients = {1};
+  c.value = count;
+  c.label = label;
+  return c;
+}
+
+IntervalConstraint make_divisible(int curve, int divisor, const std::string& label) {
+  IntervalConstraint c;
+  c.curves = {curve};
+  c.coefficients = {1};
+  c.modulus = divisor;
+  c.label = label;
+  return c;
+}
+
+IntervalConstraint make_ratio(int a, int b, int ratio, const std::string& label) {
+  IntervalConstraint c;
+  c.curves = {a, b};
+  c.coefficients = {1, -ratio};
+  c.label = label;
+  return c;
+}
+
+IntervalConstraint make_even_sum(const std::vector<int>& curves, const std::string& label) {
+  IntervalConstraint c;
+  c.curves = curves;
+  c.coefficients.assign(curves.size(), 1);
+  c.modulus = 2;
+  c.label = label;
+  return c;
+}
+
+IntervalConstraint make_loop_equation(const std::vector<int>& plus, const std::vector<int>& minus,
+                                      bool hard, const std::string& label) {
+  IntervalConstraint c;
+  for (int p : plus) { c.curves.push_back(p); c.coefficients.push_back(1); }
+  for (int m : minus) { c.curves.push_back(m); c.coefficients.push_back(-1); }
+  c.hard = hard;
+  c.label = label;
+  return c;
+}
+
+}  // namespace symhex
