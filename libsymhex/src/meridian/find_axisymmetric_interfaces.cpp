@@ -1,0 +1,123 @@
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "symhex/core/error.h"
+#include "meridian/profile_chains.h"
+
+namespace symhex::detail {
+
+
+namespace {
+
+struct Segment {
+  Vec2 a, b;
+  std::int32_t component, face;
+};
+
+std::vector<Segment> profile_segments(const ComponentProfile& p) {
+  std::vector<Segment> s;
+  for (std::size_t l = 0; l < p.loops.size(); ++l) {
+    const auto& L = p.loops[l];
+    for (std::size_t i = 0; i < L.size(); ++i)
+      if (p.segment_faces[l][i] >= 0) s.push_back({L[i], L[(i + 1) % L.size()], p.component, p.segment_faces[l][i]});
+  }
+  return s;
+}
+
+}  // namespace
+
+std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vector<ComponentProfile>& profiles,
+                                                                const std::vector<ProfileChain>& chains,
+                                                                const std::vector<std::string>& names,
+                                                                const Tolerance& tolerance) {
+  const double tol = tolerance.contact_abs();
+  std::map<std::pair<std::int32_t, std::int32_t>, double> face_length, face_coverage;
+  for (const auto& c : chains) {
+    double len = 0;
+    for (std::size_t i = 0; i + 1 < c.points.size(); ++i) len += norm(c.points[i + 1] - c.points[i]);
+    face_length[{c.component, c.face}] += len;
+    face_coverage.emplace(std::make_pair(c.component, c.face), c.coverage_rad);
+  }
+  std::map<std::array<std::int32_t, 4>, AxisymmetricInterface> found;
+  for (std::size_t i = 0; i < profiles.size(); ++i) {
+    const auto si = profile_segments(profiles[i]);
+    if (si.empty()) continue;
+    for (std::size_t j = i + 1; j < profiles.size(); ++j) {
+      const auto sj = profile_segments(profiles[j]);
+      if (sj.empty()) continue;
+      // Grid over j's segments.
+      double cell = tol * 4;
+      double total = 0;
+      for (const auto& s : sj) total += norm(s.b - s.a);
+      cell = std::max(cell, total / sj.size());
+      std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
+      auto key = [&](std::int64_t x, std::int64_t y) { return x * 73856093LL ^ y * 19349663LL; };
+      auto cells = [&](const Vec2& a, const Vec2& b, auto&& fn) {
+        const std::int64_t x0 = static_cast<std::int64_t>(std::floor((std::min(a.x, b.x) - tol) / cell));
+        const std::int64_t x1 = static_cast<std::int64_t>(std::floor((std::max(a.x, b.x) + tol) / cell));
+        const std::int64_t y0 = static_cast<std::int64_t>(std::floor((std::min(a.y, b.y) - tol) / cell));
+        const std::int64_t y1 = static_cast<std::int64_t>(std::floor((std::max(a.y, b.y) + tol) / cell));
+        for (auto x = x0; x <= x1; ++x)
+          for (auto y = y0; y <= y1; ++y) fn(key(x, y));
+      };
+      for (std::uint32_t k = 0; k < sj.size(); ++k) cells(sj[k].a, sj[k].b, [&](std::int64_t c) { grid[c].push_back(k); });
+      std::vector<std::uint32_t> stamp(sj.size(), UINT32_MAX);
+      for (std::uint32_t k = 0; k < si.size(); ++k) {
+        const Segment& A = si[k];
+        const double la = norm(A.b - A.a);
+        if (!(la > 0)) continue;
+        const Vec2 da = (A.b - A.a) * (1.0 / la);
+        cells(A.a, A.b, [&](std::int64_t c) {
+          auto it = grid.find(c);
+          if (it == grid.end()) return;
+          for (std::uint32_t m : it->second) {
+            if (stamp[m] == k) continue;
+            stamp[m] = k;
+            const Segment& B = sj[m];
+            const double tb0 = dot(B.a - A.a, da), tb1 = dot(B.b - A.a, da);
+            const double ta = std::max(0.0, std::min(tb0, tb1)), tbb = std::min(la, std::max(tb0, tb1));
+            if (tbb - ta <= tol) continue;
+            const Vec2 P = A.a + da * ta, Q = A.a + da * tbb;
+            const double d1 = point_segment_distance(P, B.a, B.b), d2 = point_segment_distance(Q, B.a, B.b);
+            if (std::max(d1, d2) > tol) continue;
+            if (dot(da, B.b - B.a) > 0) {
+              std::ostringstream msg;
+              msg << "components '" << names[A.component] << "' and '" << names[B.component]
+                  << "' overlap: their profiles run along each other with material on the same side near (r, z) = ("
+                  << P.x << ", " << P.y << ")";
+              throw GeometryError(msg.str());
+            }
+            auto& f = found[{A.component, A.face, B.component, B.face}];
+            f.components = {A.component, B.component};
+            f.faces = {A.face, B.face};
+            f.segments.push_back({P, Q});
+            const double len = tbb - ta;
+            f.length += len;
+            const double cov = std::min(face_coverage[{A.component, A.face}], face_coverage[{B.component, B.face}]);
+            f.area += cov * 0.5 * (P.x + Q.x) * len;
+            f.max_deviation_abs = std::max({f.max_deviation_abs, d1, d2});
+          }
+        });
+      }
+    }
+  }
+  std::vector<AxisymmetricInterface> out;
+  for (auto& [key, f] : found) {
+    const double la = face_length[{f.components[0], f.faces[0]}], lb = face_length[{f.components[1], f.faces[1]}];
+    const double slack = 2 * tol + 1e-6 * std::max(la, lb);
+    const bool full_a = std::abs(f.length - la) <= slack, full_b = std::abs(f.length - lb) <= slack;
+    f.match = full_a && full_b ? InterfaceMatch::kExactMatch : (full_a || full_b ? InterfaceMatch::kEngulfed : InterfaceMatch::kOverlap);
+    f.exact = f.max_deviation_abs <= 4 * tolerance.floor_abs();
+    const bool pa = face_coverage[{f.components[0], f.faces[0]}] < 0.9 * 2 * M_PI;
+    const bool pb = face_coverage[{f.components[1], f.faces[1]}] < 0.9 * 2 * M_PI;
+    f.kind = pa && pb ? "pseudo-axisymmetric-pseudo-axisymmetric"
+                      : (pa || pb ? "axisymmetric-pseudo-axisymmetric" : "axisymmetric-axisymmetric");
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace symhex::detail

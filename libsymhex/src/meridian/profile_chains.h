@@ -1,0 +1,36 @@
+#pragma once
+// Internal steps of the meridian stage (plain arrays; the CGAL part is in build_meridian_arrangement.cpp).
+#include <vector>
+
+#include "symhex/core/axis.h"
+#include "symhex/core/tolerance.h"
+#include "symhex/meridian/meridian_arrangement.h"
+
+namespace symhex::detail {
+
+/// Chains of every face of revolution of one component (one chain per connected patch).
+/// A chain whose face covers the axis ends with a point on r = 0.
+std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::int32_t component,
+                                                 const CylindricalFrame& frame,
+                                                 const MeridianComponentInput& input,
+                                                 const Tolerance& tolerance, double simplify_factor);
+
+/// Joins a component's chains into closed loops (outer CCW, holes CW), closing on r = 0.
+ComponentProfile assemble_component_profile(const std::vector<ProfileChain>& chains, std::int32_t component,
+                                            bool all_faces_revolution, const Tolerance& tolerance);
+
+/// Douglas-Peucker simplification within tol_abs keeping the end points.
+std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, double tol_abs);
+
+/// Finds coinciding chains of different components (within the contact tolerance).
+/// @throws GeometryError when two components' profiles run along each other with the
+///         material on the same side (interpenetration), naming both and a witness point.
+std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vector<ComponentProfile>& profiles,
+                                                                const std::vector<ProfileChain>& chains,
+                                                                const std::vector<std::string>& names,
+                                                                const Tolerance& tolerance);
+
+/// Distance from p to the segment ab.
+double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);
+
+}  // namespace symhex::detail
