@@ -1,5 +1,7 @@
-// Writes the bundled examples into the folder given as the only argument.
+// Writes the bundled examples (models::bundled_examples()) into the folder given as the only
+// argument. Deterministic: the same build writes byte-identical files.
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 
 #include "models/models.h"
@@ -11,13 +13,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: symhex-make-examples OUT_DIR\n");
     return 2;
   }
-  const std::filesystem::path dir = argv[1];
-  std::filesystem::create_directories(dir);
-  // (d) the fully axisymmetric stack: solid shaft touching the axis, sleeve, disc.
-  const int seg = 180;  // 2 degrees per facet
-  Component shaft{"shaft", "", 0, models::revolve_profile({{0, 0}, {10, 0}, {10, 100}, {0, 100}}, seg)};
-  Component sleeve{"sleeve", "", 0, models::revolve_profile({{10, 20}, {16, 20}, {16, 80}, {10, 80}}, seg)};
-  Component disc{"disc", "", 0, models::revolve_profile({{16, 40}, {60, 40}, {60, 60}, {16, 60}}, seg)};
-  models::write_obj((dir / "stack.obj").string(), {shaft, sleeve, disc});
+  try {
+    const std::filesystem::path dir = argv[1];
+    std::filesystem::create_directories(dir);
+    for (const models::ExampleInfo& e : models::bundled_examples()) {
+      const std::vector<Component> parts = models::build_example(e.file);
+      for (const Component& c : parts) models::verify_solid(c.mesh, e.file + ": component '" + c.name + "'");
+      models::write_obj((dir / e.file).string(), parts);
+    }
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "symhex-make-examples: %s\n", ex.what());
+    return 1;
+  }
   return 0;
 }
