@@ -7,7 +7,7 @@ build=${1:-$here/build}
 
 packages=(build-essential cmake ccache pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev libboost-dev libtbb-dev
-  nlohmann-json3-dev libtet1.5-dev catch2 libglpk-dev
+  nlohmann-json3-dev libtet1.5-dev catch2 libglpk-dev zlib1g-dev
   python3-numpy python3-meshio gmsh admesh)
 missing=()
 for p in "${packages[@]}"; do

@@ -97,6 +97,7 @@ class VtuReader {
   std::map<std::string, std::string> root_;
   std::vector<VtuPiece> pieces_;
   std::vector<XmlElement> arrays_;
+  std::vector<std::string> names_;  ///< component names from symhex's comment
   std::size_t appended_begin_ = std::string::npos;  ///< first byte after the '_'
   std::size_t appended_end_ = std::string::npos;    ///< '<' of </AppendedData> (base64 only)
   std::string appended_encoding_;
@@ -140,6 +141,23 @@ void VtuReader::parse_xml() {
     if (data_.compare(lt, 4, "<!--") == 0) {
       std::size_t e = data_.find("-->", lt);
       if (e == std::string::npos) fail("unterminated XML comment");
+      const std::string kNames = "<!-- symhex component_names:";
+      if (data_.compare(lt, kNames.size(), kNames) == 0) {
+        std::istringstream words(data_.substr(lt + kNames.size(), e - lt - kNames.size()));
+        std::string w;
+        while (words >> w) {
+          std::string name;
+          for (std::size_t k = 0; k < w.size(); ++k) {
+            if (w[k] == '%' && k + 2 < w.size()) {
+              name += static_cast<char>(std::stoi(w.substr(k + 1, 2), nullptr, 16));
+              k += 2;
+            } else {
+              name += w[k];
+            }
+          }
+          names_.push_back(name);
+        }
+      }
       pos = e + 3;
       continue;
     }
@@ -563,7 +581,8 @@ HexMesh VtuReader::read(ReadHexMeshInfo* info) {
   }
   if (!mesh.component_ids.empty() && mesh.component_names.empty()) {
     const std::int32_t n = *std::max_element(mesh.component_ids.begin(), mesh.component_ids.end()) + 1;
-    for (std::int32_t k = 0; k < n; ++k) mesh.component_names.push_back("component_" + std::to_string(k));
+    if (names_.size() >= static_cast<std::size_t>(n)) mesh.component_names = names_;
+    else for (std::int32_t k = 0; k < n; ++k) mesh.component_names.push_back("component_" + std::to_string(k));
   }
   if (info) {
     info->format = any_appended ? "vtu-appended" : any_binary ? "vtu-binary" : "vtu-ascii";
