@@ -77,6 +77,11 @@ int Args::positive_integer(const std::string& name, int fallback) const {
 bool axis_given(const Args& args) { return args.values.count("axis") && args.value("axis") != "auto"; }
 Axis axis_from_args(const Args& args) { return parse_axis(args.value("axis")); }
 
+Json axis_json(const Axis& axis) {
+  return {{"point", Json::array({axis.point.x, axis.point.y, axis.point.z})},
+          {"direction", Json::array({axis.direction.x, axis.direction.y, axis.direction.z})}};
+}
+
 OutputDir::OutputDir(const std::string& dir, const std::vector<std::string>& inputs)
     : dir_(dir.empty() ? fs::path(".") : fs::path(dir)) {
   for (const auto& in : inputs) {

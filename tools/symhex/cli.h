@@ -46,6 +46,8 @@ Args parse_args(const std::vector<std::string>& argv, const ArgSpec& spec, const
 /// Axis from --axis (PX,PY,PZ,DX,DY,DZ) or nullopt-equivalent for `auto`/absent.
 bool axis_given(const Args& args);
 Axis axis_from_args(const Args& args);
+/// report.json `axis`: {point: [x,y,z], direction: [x,y,z]}.
+Json axis_json(const Axis& axis);
 
 /// The output folder. Files are written under temporary names and renamed into place by
 /// commit(); a run that fails before commit() leaves nothing behind. Refuses any path

@@ -1,0 +1,101 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "models/models.h"
+#include "symhex/check/check_hex_mesh.h"
+#include "symhex/core/error.h"
+#include "symhex/meridian/meridian_arrangement.h"
+#include "symhex/sweep/mesh_axisymmetric_assembly.h"
+
+using namespace symhex;
+
+namespace {
+Component comp(const std::string& name, const std::vector<Vec2>& profile, int seg) {
+  return Component{name, "", 0, models::revolve_profile(profile, seg)};
+}
+Assembly stack(int sleeve_segments) {
+  Assembly a;
+  a.components.push_back(comp("shaft", {{0, 0}, {10, 0}, {10, 100}, {0, 100}}, 180));
+  a.components.push_back(comp("sleeve", {{10, 20}, {16, 20}, {16, 80}, {10, 80}}, sleeve_segments));
+  a.components.push_back(comp("disc", {{16, 40}, {60, 40}, {60, 60}, {16, 60}}, 180));
+  return a;
+}
+AxisymmetricMeshResult mesh(const Assembly& a, double H) {
+  std::vector<MeridianComponentInput> in;
+  for (const auto& c : a.components) in.push_back(make_revolution_input(c.mesh));
+  const auto arr = build_meridian_arrangement(a, Axis{}, in);
+  AxisymmetricMeshOptions o;
+  o.size_abs = H;
+  return mesh_axisymmetric_assembly(a, Axis{}, arr, o);
+}
+double smooth_volume() { return M_PI * 100 * 100 + M_PI * (256 - 100) * 60 + M_PI * (3600 - 256) * 20; }
+}  // namespace
+
+TEST_CASE("the axisymmetric stack revolves into one conformal all-hex mesh with a core", "[sweep]") {
+  const Assembly a = stack(180);
+  const auto r = mesh(a, 4.0);
+  REQUIRE(r.core_cells == 1);
+  CHECK(r.angle_divisions % 4 == 0);
+  CHECK(r.angle_divisions >= 2 * M_PI * 60 / 4.0);
+  const CheckResult c = check_hex_mesh(r.mesh);
+  CHECK(c.inverted == 0);
+  CHECK(c.overused_faces == 0);
+  CHECK(c.open_boundary_edges == 0);
+  CHECK(c.duplicate_nodes == 0);
+  CHECK(c.misoriented_faces == 0);
+  CHECK(c.pieces == 1);
+  CHECK(c.min_scaled_jacobian >= 0.3);
+  CHECK(c.share_scaled_jacobian_ge_0_5 >= 0.95);
+  // Volume: against the smooth solid within max(1 %, (2π/M)²/6), and against the same
+  // discretisation (the 180-gon input) within 0.5 %.
+  const double M = r.angle_divisions;
+  CHECK(c.volume == Approx(smooth_volume()).epsilon(std::max(0.01, std::pow(2 * M_PI / M, 2) / 6)));
+  double input = 0;
+  for (const auto& comp : a.components) input += comp.mesh.volume();
+  CHECK(c.volume == Approx(input).epsilon(0.005));
+  // Every hex carries its component; the shaft's core hexes are the shaft's.
+  std::vector<double> per(3, 0);
+  REQUIRE(c.component_volumes.size() == 3);
+  CHECK(c.component_volumes[0] == Approx(M_PI * 100 * 100).epsilon(0.01));
+  CHECK(c.component_volumes[2] == Approx(M_PI * (3600 - 256) * 20).epsilon(0.01));
+  CHECK(r.direct_hexahedra == 0);
+  CHECK(r.direct_quadrilaterals < r.mesh.hexes.size() / 20);
+  // Conformity across the interfaces is checked against the input: no boundary quad on one.
+  const auto against = check_hex_mesh_against(r.mesh, a, {});
+  CHECK(against.against.interface_quads == 0);
+}
+
+TEST_CASE("a differently tessellated sleeve gives the same mesh topology", "[sweep]") {
+  const auto r1 = mesh(stack(180), 4.0);
+  const auto r2 = mesh(stack(72), 4.0);
+  CHECK(r1.mesh.hexes.size() == r2.mesh.hexes.size());
+  CHECK(r1.mesh.nodes.size() == r2.mesh.nodes.size());
+  CHECK(r1.profile.quads.size() == r2.profile.quads.size());
+  const CheckResult c2 = check_hex_mesh(r2.mesh);
+  CHECK(c2.pieces == 1);
+  CHECK(c2.open_boundary_edges == 0);
+  CHECK(c2.inverted == 0);
+}
+
+TEST_CASE("a pointed cone touching the axis gets a core with a sloped cap", "[sweep]") {
+  Assembly a;
+  a.components.push_back(comp("cone", {{0, 0}, {20, 0}, {0, 30}}, 120));
+  const auto r = mesh(a, 3.0);
+  CHECK(r.core_cells == 1);
+  const CheckResult c = check_hex_mesh(r.mesh);
+  CHECK(c.inverted == 0);
+  CHECK(c.open_boundary_edges == 0);
+  CHECK(c.pieces == 1);
+  CHECK(c.volume == Approx(M_PI * 400 * 30 / 3).epsilon(0.01));
+}
+
+TEST_CASE("a ring away from the axis needs no core", "[sweep]") {
+  Assembly a;
+  a.components.push_back(comp("ring", {{30, 0}, {40, 0}, {40, 5}, {35, 10}, {30, 10}}, 180));
+  const auto r = mesh(a, 2.0);
+  CHECK(r.core_cells == 0);
+  const CheckResult c = check_hex_mesh(r.mesh);
+  CHECK(c.inverted == 0);
+  CHECK(c.open_boundary_edges == 0);
+  CHECK(c.min_scaled_jacobian >= 0.3);
+}

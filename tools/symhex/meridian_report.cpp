@@ -1,0 +1,38 @@
+#include "meridian_report.h"
+
+namespace symhex::cli {
+
+Json interfaces_json(const MeridianArrangement& m) {
+  Json list = Json::array();
+  for (const auto& i : m.interfaces)
+    list.push_back({{"components", {i.components[0], i.components[1]}},
+                    {"faces", {i.faces[0], i.faces[1]}},
+                    {"area", i.area},
+                    {"class", i.kind},
+                    {"order", 0},
+                    {"exact", i.exact},
+                    {"match", to_string(i.match)},
+                    {"length", i.length},
+                    {"max_deviation", i.max_deviation_abs}});
+  return list;
+}
+
+Json meridian_json(const MeridianArrangement& m, const Assembly& assembly) {
+  Json profiles = Json::array();
+  for (const auto& p : m.profiles) {
+    Json j = {{"component", p.component}, {"complete", p.complete}, {"loops", p.loops.size()},
+              {"revolved_volume", p.revolved_volume}};
+    if (!p.problem.empty()) j["problem"] = p.problem;
+    profiles.push_back(j);
+  }
+  Json footprints = Json::array();
+  for (const auto& f : m.footprints)
+    footprints.push_back({{"component", f.component}, {"order", f.order}, {"area", f.area}, {"faces", f.faces}});
+  std::size_t labelled = 0;
+  for (const auto& r : m.regions) labelled += r.component >= 0;
+  return {{"vertices", m.vertices.size()}, {"edges", m.edges.size()}, {"regions", m.regions.size()},
+          {"material_regions", labelled}, {"chains", m.chains.size()}, {"tolerance", m.tolerance_abs},
+          {"profiles", profiles}, {"footprints", footprints}};
+}
+
+}  // namespace symhex::cli
