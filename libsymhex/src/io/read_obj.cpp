@@ -125,7 +125,7 @@ std::vector<Component> read_obj(std::string_view text, const std::string& source
       throw_read_error(source, cur.line(), "not an OBJ statement: " + detail::quoted(key));
     }
   }
-  if (vertices.empty() && groups.empty()) throw_read_error(source, 0, "no vertices and no faces (not an OBJ mesh?)");
+  if (groups.empty()) throw_read_error(source, 0, "no faces");
 
   const std::int64_t defined = static_cast<std::int64_t>(vertices.size());
   std::vector<Component> out;

@@ -19,14 +19,20 @@ bool starts_with_solid(std::string_view b) {
   return b.size() - i >= 5 && detail::iequals(b.substr(i, 5), "solid");
 }
 
-// Plain text with a `facet` keyword in the first bytes: an ASCII STL whose size happens to
-// match the binary formula.
-bool looks_like_ascii(std::string_view b) {
+// No control bytes (other than white space) in the first kilobyte.
+bool is_text(std::string_view b) {
   std::string_view head = b.substr(0, std::min<std::size_t>(b.size(), 1024));
   for (char c : head)
     if (static_cast<unsigned char>(c) < 9 || (static_cast<unsigned char>(c) > 13 && static_cast<unsigned char>(c) < 32))
       return false;
-  return head.find("facet") != std::string_view::npos || head.find("FACET") != std::string_view::npos;
+  return true;
+}
+
+// Plain text with a `facet` keyword in the first bytes: an ASCII STL whose size happens to
+// match the binary formula.
+bool looks_like_ascii(std::string_view b) {
+  std::string_view head = b.substr(0, std::min<std::size_t>(b.size(), 1024));
+  return is_text(b) && (head.find("facet") != std::string_view::npos || head.find("FACET") != std::string_view::npos);
 }
 
 std::vector<Component> read_binary(std::string_view b, const std::string& source, const std::string& stem) {
@@ -151,7 +157,7 @@ std::vector<Component> read_stl(std::string_view b, const std::string& source, c
     std::memcpy(&n, b.data() + 80, 4);
     const bool size_matches = 84 + 50ull * n == b.size();
     if (size_matches && !(starts_with_solid(b) && looks_like_ascii(b))) return read_binary(b, source, stem);
-    if (!starts_with_solid(b))
+    if (!starts_with_solid(b) || !is_text(b))
       throw_read_error(source, 0,
                        "binary STL header announces " + std::to_string(n) + " triangles (" +
                            std::to_string(84 + 50ull * n) + " bytes) but the file has " + std::to_string(b.size()) +

@@ -1,6 +1,7 @@
 // --repair: weld near-coincident vertices, drop degenerate triangles, re-orient triangles
 // that disagree with their neighbours, reverse inside-out shells. Each step reports what
 // it changed; validation runs afterwards on the result.
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 
@@ -129,6 +130,44 @@ std::vector<std::string> repair_component(Component& c, const Tolerance& toleran
     if (dropped) {
       filter_triangles(c, keep);
       out.push_back("removed " + plural(dropped, "degenerate triangle") + " (repeated vertex)");
+    }
+  }
+
+  // Non-manifold edges: CGAL's soup orientation duplicates the vertices of such edges, which
+  // separates shells that only touch along edges (the result may still self-intersect there).
+  if (const EdgeReport nm = analyze_edges(m); nm.non_manifold) {
+    std::vector<Epick::Point_3> points;
+    points.reserve(m.vertices.size());
+    for (const Vec3& p : m.vertices) points.emplace_back(p.x, p.y, p.z);
+    std::vector<std::vector<std::size_t>> polygons;
+    polygons.reserve(m.triangles.size());
+    for (const auto& t : m.triangles) polygons.push_back({t[0], t[1], t[2]});
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons);
+    if (polygons.size() == m.triangles.size()) {
+      const TriangleMesh original = m;
+      std::size_t reoriented = 0;
+      const std::size_t added = points.size() - m.vertices.size();
+      for (std::size_t i = m.vertices.size(); i < points.size(); ++i)
+        m.vertices.push_back({points[i].x(), points[i].y(), points[i].z()});
+      for (std::size_t t = 0; t < polygons.size(); ++t) {
+        std::array<std::uint32_t, 3> tri{static_cast<std::uint32_t>(polygons[t][0]),
+                                         static_cast<std::uint32_t>(polygons[t][1]),
+                                         static_cast<std::uint32_t>(polygons[t][2])};
+        std::array<std::uint32_t, 3> old = m.triangles[t];
+        // Same triangle up to duplicated vertices: compare positions to tell a reversal.
+        bool same = false;
+        for (int r = 0; r < 3 && !same; ++r)
+          same = m.vertices[tri[0]] == m.vertices[old[r]] && m.vertices[tri[1]] == m.vertices[old[(r + 1) % 3]];
+        if (!same) ++reoriented;
+        m.triangles[t] = tri;
+      }
+      if (analyze_edges(m).boundary) {
+        m = original;  // splitting opened the mesh: the edges were not shells touching; keep the error
+      } else {
+      out.push_back("split " + plural(nm.non_manifold, "non-manifold edge") + " by duplicating " +
+                    plural(added, "vertex") + (reoriented ? ", re-oriented " + plural(reoriented, "triangle") : ""));
+      if (auto p = out.back().find("vertexs"); p != std::string::npos) out.back().replace(p, 7, "vertices");
+      }
     }
   }
 
