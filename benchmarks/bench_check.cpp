@@ -1,9 +1,10 @@
 // bench_check [N] [DIR]: the mesh check, writers and readers on an N×N×N structured block
 // (default N = 100: 1e6 hexes) with a gentle twist so the Jacobians vary. CSV rows on stdout:
-// what,hexahedra,nodes,seconds,extra
+// what,hexahedra,nodes,seconds,cpu_seconds,extra
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -36,10 +37,13 @@ HexMesh make_twisted_block(int n) {
   return m;
 }
 
+double last_cpu = 0;  // CPU seconds of the last measured call (the machine may be shared)
 template <class F>
 double seconds(F&& f) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   f();
+  last_cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 }  // namespace
@@ -50,9 +54,9 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   HexMesh m;
   const double t_build = seconds([&] { m = make_twisted_block(n); });
-  std::printf("what,hexahedra,nodes,seconds,extra\n");
+  std::printf("what,hexahedra,nodes,seconds,cpu_seconds,extra\n");
   auto row = [&](const char* what, double s, const std::string& extra) {
-    std::printf("%s,%zu,%zu,%.4f,%s\n", what, m.hexes.size(), m.nodes.size(), s, extra.c_str());
+    std::printf("%s,%zu,%zu,%.4f,%.4f,%s\n", what, m.hexes.size(), m.nodes.size(), s, last_cpu, extra.c_str());
     std::fflush(stdout);
   };
   row("build_block", t_build, "");

@@ -140,3 +140,16 @@ TEST_CASE("check: empty mesh", "[check]") {
   CHECK(r.volume == 0);
   CHECK(r.ok());
 }
+
+TEST_CASE("check: near-coincident nodes within the tolerance are duplicates, beyond it not", "[check]") {
+  HexMesh m = make_block_mesh(4, 4, 4, {0, 0, 0}, {1, 1, 1});
+  const double tol = CheckOptions{}.duplicate_rel * std::sqrt(3.0);
+  for (std::size_t v : {std::size_t(7), std::size_t(31), std::size_t(62)}) {
+    m.nodes.push_back(m.nodes[v] + Vec3{0.4, -0.3, 0.2} * tol);  // within
+    m.nodes.push_back(m.nodes[v] + Vec3{1.5, 0, 0} * tol);       // beyond
+  }
+  const CheckResult r = check_hex_mesh(m);
+  CHECK(r.duplicate_nodes == 3);
+  CHECK(r.unused_nodes == 6);
+  CHECK(r.duplicate_tolerance_abs == Approx(tol));
+}

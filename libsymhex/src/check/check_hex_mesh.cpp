@@ -42,10 +42,11 @@ std::size_t count_duplicate_nodes(const std::vector<Vec3>& nodes, const BBox& bo
                                   std::size_t max_examples, std::vector<std::size_t>& examples) {
   const std::size_t n = nodes.size();
   if (n < 2 || box.empty()) return 0;
-  // 20 bits per axis: the cell is at least the tolerance and at least extent / 2^20.
+  // 21 bits per axis: the cell is 16 tolerances (so a node rarely needs a neighbour cell) and
+  // at least extent / 2^20.
   const Vec3 extent = box.max - box.min;
   const double max_extent = std::max({extent.x, extent.y, extent.z});
-  const double cell = std::max({tol, max_extent / double(1 << 20), std::numeric_limits<double>::min()});
+  const double cell = std::max({16 * tol, max_extent / double(1 << 20), std::numeric_limits<double>::min()});
   auto cell_of = [&](double x, double lo) {
     return static_cast<std::int64_t>(std::floor((x - lo) / cell));
   };
@@ -71,9 +72,18 @@ std::size_t count_duplicate_nodes(const std::vector<Vec3>& nodes, const BBox& bo
     return x;
   };
   const double tol2 = tol * tol;
-  for (std::uint32_t v = 0; v < n; ++v) {
-    if (cells[v][0] < 0) continue;
+  // In sorted order: pairs inside one cell by a forward scan, others by looking up the few
+  // neighbour cells the tolerance ball reaches.
+  for (std::size_t rank = 0; rank < sorted.size(); ++rank) {
+    const std::uint32_t v = sorted[rank].second;
     const Vec3& p = nodes[v];
+    for (std::size_t q = rank + 1; q < sorted.size() && sorted[q].first == sorted[rank].first; ++q) {
+      const std::uint32_t u = sorted[q].second;
+      if (squared_norm(nodes[u] - p) <= tol2) {
+        std::uint32_t a = find(u), b = find(v);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
     const double lo[3] = {box.min.x, box.min.y, box.min.z};
     int range[3][2];
     for (int a = 0; a < 3; ++a) {
@@ -84,6 +94,7 @@ std::size_t count_duplicate_nodes(const std::vector<Vec3>& nodes, const BBox& bo
     for (int di = range[0][0]; di <= range[0][1]; ++di)
       for (int dj = range[1][0]; dj <= range[1][1]; ++dj)
         for (int dk = range[2][0]; dk <= range[2][1]; ++dk) {
+          if (di == 0 && dj == 0 && dk == 0) continue;
           const std::uint64_t k = key(cells[v][0] + di, cells[v][1] + dj, cells[v][2] + dk);
           auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(k, 0u));
           for (; it != sorted.end() && it->first == k; ++it) {
