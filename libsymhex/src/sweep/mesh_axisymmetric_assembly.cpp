@@ -9,6 +9,7 @@
 #include "symhex/core/error.h"
 #include "symhex/quadmesh/mesh_disc_ogrid.h"
 #include "symhex/quadmesh/mesh_quad_regions.h"
+#include "symhex/sweep/revolve_quad_mesh.h"
 
 namespace symhex {
 
@@ -252,39 +253,13 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
   for (const auto& rr : qm.regions) res.region_methods.push_back(rr.method);
   if (progress) progress("revolve", 0.3);
 
-  // Revolve: node = 2D node · M + j.
+  // Revolve: node = 2D node · M + j (the mesh is empty, so the first id is 0).
   const CylindricalFrame frame(axis);
   HexMesh& mesh = res.mesh;
   for (const auto& c : assembly.components) mesh.component_names.push_back(c.name);
-  const std::size_t n2 = qm.mesh.nodes.size();
-  mesh.nodes.resize(n2 * M);
-  std::vector<double> cs(M), sn(M);
-  for (int j = 0; j < M; ++j) {
-    cs[j] = std::cos(2 * M_PI * j / M);
-    sn[j] = std::sin(2 * M_PI * j / M);
-  }
-  for (std::size_t i = 0; i < n2; ++i) {
-    const Vec2 p = qm.mesh.nodes[i];
-    const Vec3 base = axis.point + axis.direction * p.y;
-    for (int j = 0; j < M; ++j) mesh.nodes[i * M + j] = base + frame.e_x() * (p.x * cs[j]) + frame.e_y() * (p.x * sn[j]);
-  }
+  revolve_quad_mesh(qm.mesh, M, axis, mesh, 0);
+  for (std::size_t h = 0; h < mesh.hexes.size(); ++h) mesh.cell_ids[h] = mesh.component_ids[h];
   const std::size_t nq = qm.mesh.quads.size();
-  mesh.hexes.reserve(nq * M);
-  mesh.component_ids.reserve(nq * M);
-  for (std::size_t q = 0; q < nq; ++q) {
-    const Quad& Qd = qm.mesh.quads[q];
-    const std::uint32_t a = Qd[0], b = Qd[3], c = Qd[2], d = Qd[1];  // reversed: w along +θ
-    for (int j = 0; j < M; ++j) {
-      const std::uint32_t j1 = (j + 1) % M;
-      mesh.hexes.push_back({static_cast<std::uint32_t>(a * M + j), static_cast<std::uint32_t>(b * M + j),
-                            static_cast<std::uint32_t>(c * M + j), static_cast<std::uint32_t>(d * M + j),
-                            static_cast<std::uint32_t>(a * M + j1), static_cast<std::uint32_t>(b * M + j1),
-                            static_cast<std::uint32_t>(c * M + j1), static_cast<std::uint32_t>(d * M + j1)});
-      mesh.component_ids.push_back(qm.mesh.region_ids.empty() ? 0 : qm.mesh.region_ids[q]);
-      mesh.cell_ids.push_back(static_cast<std::int32_t>(qm.mesh.region_ids.empty() ? 0 : qm.mesh.region_ids[q]));
-      mesh.kind_ids.push_back(static_cast<std::int32_t>(CellKind::kRevolve));
-    }
-  }
   res.direct_quadrilaterals = nq;
   if (progress) progress("core", 0.8);
 
