@@ -1,5 +1,5 @@
 """Makes a structured hex mesh of a 2 x 1 x 1 box with Gmsh itself (extruded, recombined) and
-saves it as MSH 4.1 ASCII with all elements, boundary quads included. usage: make_gmsh_box.py OUT"""
+saves it as MSH 4.1 with all elements, boundary quads included. usage: make_gmsh_box.py OUT [binary]"""
 import sys
 
 import gmsh
@@ -20,7 +20,7 @@ gmsh.model.setPhysicalName(3, 7, "box")
 gmsh.model.addPhysicalGroup(2, [s], 8)
 gmsh.model.mesh.generate(3)
 gmsh.option.setNumber("Mesh.MshFileVersion", 4.1)
-gmsh.option.setNumber("Mesh.Binary", 0)
+gmsh.option.setNumber("Mesh.Binary", 1 if "binary" in sys.argv[2:] else 0)
 gmsh.option.setNumber("Mesh.SaveAll", 1)
 gmsh.write(sys.argv[1])
 gmsh.finalize()

@@ -198,7 +198,7 @@ TEST_CASE("read_hex_mesh: our .vtu and .msh round-trip exactly", "[check][io]") 
   }
 }
 
-TEST_CASE("read_hex_mesh: files written by meshio (ascii, base64, zlib VTU; ascii MSH)", "[check][io]") {
+TEST_CASE("read_hex_mesh: files written by meshio (ascii, base64, zlib VTU; ascii and binary MSH)", "[check][io]") {
   const HexMesh m = writer_fixture();
   const fs::path dir = symhex::test::fresh_dir("meshio_written");
   write_vtu((dir / "ours.vtu").string(), m);
@@ -235,18 +235,27 @@ TEST_CASE("read_hex_mesh: files written by meshio (ascii, base64, zlib VTU; asci
     const fs::path out = dir / "meshio-binary.msh";
     auto r = symhex::test::run_python(script("convert_meshio.py"), {(dir / "ours.msh").string(), out.string(), "msh-binary"});
     REQUIRE(r.exit_code == 0);
-    CHECK_THROWS_WITH(read_hex_mesh(out.string()), Catch::Contains("meshio-binary.msh") && Catch::Contains("binary MSH not supported"));
+    ReadHexMeshInfo info;
+    const HexMesh back = read_hex_mesh(out.string(), &info);
+    CHECK(info.format == "msh-4.1-binary");
+    CHECK(canonical(back, false) == canonical(m, false));
+    CHECK(back.component_ids.size() == m.hexes.size());
+    CHECK(back.cell_ids == m.cell_ids);
   }
 }
 
-TEST_CASE("read_hex_mesh: a mesh made by Gmsh, boundary quads skipped", "[check][io]") {
+TEST_CASE("read_hex_mesh: a mesh made by Gmsh (ASCII and binary), boundary quads skipped", "[check][io]") {
   const fs::path dir = symhex::test::fresh_dir("gmsh_box");
-  const fs::path file = dir / "box.msh";
-  auto r = symhex::test::run_python(script("make_gmsh_box.py"), {file.string()});
+  const bool binary = GENERATE(false, true);
+  const fs::path file = dir / (binary ? "box_binary.msh" : "box.msh");
+  std::vector<std::string> args = {file.string()};
+  if (binary) args.push_back("binary");
+  auto r = symhex::test::run_python(script("make_gmsh_box.py"), args);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   ReadHexMeshInfo info;
   const HexMesh m = read_hex_mesh(file.string(), &info);
+  CHECK(info.format == (binary ? "msh-4.1-binary" : "msh-4.1-ascii"));
   CHECK(m.hexes.size() == 8);
   CHECK(info.skipped_lower_dimensional > 0);
   REQUIRE(m.component_names.size() == 1);

@@ -639,6 +639,31 @@ class MshReader {
     pos_ = e + 1;
     return s;
   }
+  // Binary MSH 4.1 (little endian checked at $MeshFormat): int = 4 bytes, size_t = data size.
+  template <class T>
+  T binary_value() {
+    if (pos_ + sizeof(T) > data_.size()) fail("binary data truncated in $" + section_);
+    T v;
+    std::memcpy(&v, data_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return v;
+  }
+  std::int64_t binary_size() {
+    if (size_bytes_ == 8) return static_cast<std::int64_t>(binary_value<std::uint64_t>());
+    return static_cast<std::int64_t>(binary_value<std::uint32_t>());
+  }
+  /// A count (size_t in binary), a tag (int in binary), a coordinate (double in binary).
+  std::int64_t count() { return binary_ ? binary_size() : integer(); }
+  std::int64_t tag() { return binary_ ? binary_value<std::int32_t>() : integer(); }
+  double number() { return binary_ ? binary_value<double>() : real(); }
+  void skip_newline() {
+    if (pos_ < data_.size() && data_[pos_] == '\r') ++pos_;
+    if (pos_ < data_.size() && data_[pos_] == '\n') ++pos_;
+  }
+  void skip_bytes(std::size_t n) {
+    if (pos_ + n > data_.size()) fail("binary data truncated in $" + section_);
+    pos_ += n;
+  }
   void skip_line() {
     std::size_t e = data_.find('\n', pos_);
     pos_ = e == std::string::npos ? data_.size() : e + 1;
@@ -657,7 +682,28 @@ class MshReader {
   std::string path_, data_;
   std::size_t pos_ = 0;
   std::string section_;
+  bool binary_ = false;
+  std::size_t size_bytes_ = 8;
 };
+
+/// Nodes per element of the Gmsh types a hex mesh file may also hold (to skip them in binary).
+int msh_nodes_per_element(std::int64_t type) {
+  switch (type) {
+    case 15: return 1;
+    case 1: return 2;
+    case 2: case 8: return 3;
+    case 3: case 26: return 4;
+    case 27: return 5;
+    case 9: case 28: return 6;
+    case 16: return 8;
+    case 10: case 20: return 9;
+    case 21: return 10;
+    case 22: return 12;
+    case 23: case 24: return 15;
+    case 25: return 21;
+    default: return -1;
+  }
+}
 
 int msh_element_dimension(std::int64_t type) {
   switch (type) {
@@ -701,13 +747,23 @@ HexMesh MshReader::read(ReadHexMeshInfo* info) {
     std::string_view head = token();
     if (head.empty() || head[0] != '$') fail("expected a $Section, found '" + std::string(head.substr(0, 40)) + "'");
     section_ = std::string(head.substr(1));
+    if (binary_) skip_newline();  // binary data starts right after the header's line end
     if (section_ == "MeshFormat") {
       std::string version(token());
       const std::int64_t file_type = integer();
-      integer();  // data size
+      const std::int64_t data_size = integer();
       if (version.rfind("4.1", 0) != 0)
         fail("MSH version " + version + " not supported (only 4.1; re-save with gmsh -format msh41)");
-      if (file_type != 0) fail("binary MSH not supported (only ASCII 4.1; re-save with gmsh -format msh41 -save_ascii)");
+      if (file_type == 1) {
+        if (data_size != 8 && data_size != 4) fail("binary MSH with size_t of " + std::to_string(data_size) + " bytes not supported");
+        size_bytes_ = static_cast<std::size_t>(data_size);
+        if (pos_ < data_.size() && data_[pos_] == '\r') ++pos_;
+        if (pos_ < data_.size() && data_[pos_] == '\n') ++pos_;
+        if (binary_value<std::int32_t>() != 1) fail("big-endian binary MSH not supported");
+        binary_ = true;
+      } else if (file_type != 0) {
+        fail("MSH file type " + std::to_string(file_type) + " unknown (0 ASCII, 1 binary)");
+      }
       format_seen = true;
       expect_end();
     } else if (!format_seen) {
@@ -722,66 +778,74 @@ HexMesh MshReader::read(ReadHexMeshInfo* info) {
       expect_end();
     } else if (section_ == "Entities") {
       std::int64_t counts[4];
-      for (auto& c : counts) c = integer();
+      for (auto& c : counts) c = count();
       for (int d = 0; d < 4; ++d)
         for (std::int64_t k = 0; k < counts[d]; ++k) {
-          const std::int64_t tag = integer();
-          for (int j = 0; j < (d == 0 ? 3 : 6); ++j) real();
-          const std::int64_t np = integer();
+          const std::int64_t entity = tag();
+          for (int j = 0; j < (d == 0 ? 3 : 6); ++j) number();
+          const std::int64_t np = count();
           for (std::int64_t j = 0; j < np; ++j) {
-            const std::int64_t p = integer();
-            if (d == 3 && j == 0) volume_physical[tag] = p;
+            const std::int64_t p = tag();
+            if (d == 3 && j == 0) volume_physical[entity] = p;
           }
           if (d > 0) {
-            const std::int64_t nb = integer();
-            for (std::int64_t j = 0; j < nb; ++j) integer();
+            const std::int64_t nb = count();
+            for (std::int64_t j = 0; j < nb; ++j) tag();
           }
         }
       expect_end();
     } else if (section_ == "Nodes") {
-      const std::int64_t blocks = integer(), total = integer();
-      integer();
-      integer();
-      if (total < 0) fail("negative node count");
+      const std::int64_t blocks = count(), total = count();
+      count();
+      count();
+      if (total < 0 || static_cast<std::size_t>(total) > data_.size()) fail("bad node count " + std::to_string(total));
       nodes.reserve(static_cast<std::size_t>(total));
       for (std::int64_t b = 0; b < blocks; ++b) {
-        const std::int64_t dim = integer();
-        integer();
-        const std::int64_t parametric = integer(), n = integer();
+        const std::int64_t dim = tag();
+        tag();
+        const std::int64_t parametric = tag(), n = count();
+        if (n < 0 || static_cast<std::size_t>(n) > data_.size()) fail("bad node block size " + std::to_string(n));
         const std::size_t first = nodes.size();
-        for (std::int64_t k = 0; k < n; ++k) nodes.push_back({integer(), {}});
+        for (std::int64_t k = 0; k < n; ++k) nodes.push_back({count(), {}});
         for (std::int64_t k = 0; k < n; ++k) {
           Vec3& p = nodes[first + static_cast<std::size_t>(k)].second;
-          p.x = real();
-          p.y = real();
-          p.z = real();
-          if (parametric) for (std::int64_t j = 0; j < dim; ++j) real();
+          p.x = number();
+          p.y = number();
+          p.z = number();
+          if (parametric) for (std::int64_t j = 0; j < dim; ++j) number();
         }
       }
       expect_end();
     } else if (section_ == "Elements") {
-      const std::int64_t blocks = integer(), total = integer();
-      integer();
-      integer();
-      if (total < 0) fail("negative element count");
+      const std::int64_t blocks = count(), total = count();
+      count();
+      count();
+      if (total < 0 || static_cast<std::size_t>(total) > data_.size()) fail("bad element count " + std::to_string(total));
       elements.reserve(static_cast<std::size_t>(total));
       for (std::int64_t b = 0; b < blocks; ++b) {
-        const std::int64_t dim = integer(), entity = integer(), type = integer(), n = integer();
+        const std::int64_t dim = tag(), entity = tag(), type = tag(), n = count();
+        if (n < 0 || static_cast<std::size_t>(n) > data_.size()) fail("bad element block size " + std::to_string(n));
         if (dim < 3 && msh_element_dimension(type) < 3) {
-          skip_line();
-          for (std::int64_t k = 0; k < n; ++k) skip_line();
+          if (binary_) {
+            const int per = msh_nodes_per_element(type);
+            if (per < 0) fail("element type " + std::to_string(type) + " unknown");
+            skip_bytes(static_cast<std::size_t>(n) * (1 + per) * size_bytes_);
+          } else {
+            skip_line();
+            for (std::int64_t k = 0; k < n; ++k) skip_line();
+          }
           skipped += static_cast<std::size_t>(n);
           continue;
         }
         for (std::int64_t k = 0; k < n; ++k) {
           Element e;
-          e.tag = integer();
+          e.tag = count();
           if (type != 5)
             fail("element " + std::to_string(e.tag) + " is a " + msh_type_name(type) + " (Gmsh type " + std::to_string(type) +
                  "); only hexahedra (type 5) are supported");
           e.entity = entity;
           for (int j = 0; j < 8; ++j) {
-            const std::int64_t t = integer();
+            const std::int64_t t = count();
             if (t < 0 || t > UINT32_MAX) fail("element " + std::to_string(e.tag) + ": bad node tag " + std::to_string(t));
             e.tags[j] = static_cast<std::uint32_t>(t);
           }
@@ -796,17 +860,18 @@ HexMesh MshReader::read(ReadHexMeshInfo* info) {
       const std::int64_t nr = integer();
       for (std::int64_t k = 0; k < nr; ++k) real();
       const std::int64_t ni = integer();
-      std::int64_t components = 1, count = 0;
+      std::int64_t components = 1, values = 0;
       for (std::int64_t k = 0; k < ni; ++k) {
         const std::int64_t v = integer();
         if (k == 1) components = v;
-        if (k == 2) count = v;
+        if (k == 2) values = v;
       }
       if ((name == "cell_id" || name == "kind_id" || name == "component_id") && components == 1) {
         auto& dst = element_data[name];
-        for (std::int64_t k = 0; k < count; ++k) {
-          const std::int64_t tag = integer();
-          dst[tag] = static_cast<std::int64_t>(std::llround(real()));
+        if (binary_) skip_newline();
+        for (std::int64_t k = 0; k < values; ++k) {
+          const std::int64_t element = binary_ ? binary_value<std::int32_t>() : integer();
+          dst[element] = static_cast<std::int64_t>(std::llround(number()));
         }
         expect_end();
       } else {
@@ -916,7 +981,7 @@ HexMesh MshReader::read(ReadHexMeshInfo* info) {
   take("cell_id", mesh.cell_ids);
   take("kind_id", mesh.kind_ids);
   if (info) {
-    info->format = "msh-4.1-ascii";
+    info->format = binary_ ? "msh-4.1-binary" : "msh-4.1-ascii";
     info->skipped_lower_dimensional = skipped;
   }
   return mesh;
