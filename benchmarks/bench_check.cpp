@@ -1,6 +1,6 @@
 // bench_check [N] [DIR]: the mesh check, writers and readers on an N×N×N structured block
 // (default N = 100: 1e6 hexes) with a gentle twist so the Jacobians vary. CSV rows on stdout:
-// what,hexahedra,nodes,seconds,cpu_seconds,extra
+// what,hexahedra,nodes,seconds,cpu_seconds,extra. Files go to DIR (kept) or a temporary folder (removed).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -76,6 +76,6 @@ int main(int argc, char** argv) {
     const double t = seconds([&] { back = read_hex_mesh(file); });
     row((std::string("read") + ext).c_str(), t, back.hexes == m.hexes ? "identical" : "DIFFERENT");
   }
-  std::filesystem::remove_all(dir);
+  if (argc <= 2) std::filesystem::remove_all(dir);  // an explicit DIR keeps the files
   return 0;
 }

@@ -189,3 +189,45 @@ TEST_CASE("symhex check: unreadable files exit 1 and write nothing; bad usage ex
   CHECK(r.exit_code == 1);
   CHECK_FALSE(fs::exists(dir / "out" / "report.json"));
 }
+
+TEST_CASE("symhex check on the checked-in broken meshes: each flagged", "[check][cli]") {
+  const fs::path data = symhex::test::source_dir() / "tests/data/meshes";
+  const fs::path dir = symhex::test::fresh_dir("cmd_check_corpus");
+  auto check = [&](const std::string& file, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args = {"check", (data / file).string(), "--out", (dir / file).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto r = symhex::test::run_symhex(args);
+    INFO(file << "\n" << r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    return report_of(dir / file);
+  };
+  Json j = check("split_node.vtu");
+  CHECK(j["check"]["duplicate_nodes"] == 1);
+  CHECK(j["check"]["open_boundary_edges"] == 6);
+  CHECK(j["verdict"] == "problems");
+  j = check("missing_hex.msh");
+  CHECK(j["check"]["boundary_area"].get<double>() == Approx(60.0));
+  CHECK(j["check"]["volume"].get<double>() == Approx(26.0));
+  CHECK(j["check"]["open_boundary_edges"] == 0);
+  j = check("overused_face.vtu");
+  CHECK(j["check"]["overused_faces"] == 1);
+  CHECK(j["verdict"] == "problems");
+  j = check("inverted_hex.vtu");
+  CHECK(j["check"]["inverted"] == 1);
+  CHECK(j["check"]["min_scaled_jacobian"].get<double>() == Approx(-1.0));
+  CHECK(j["check"]["examples"]["inverted_hexahedra"][0] == 3);
+  j = check("two_blocks_nonconformal.msh", {"--against", (data / "two_boxes.obj").string()});
+  CHECK(j["check"]["pieces"] == 2);
+  CHECK(j["against"]["interface_quads"] == 13);
+  CHECK(j["verdict"] == "problems");
+  j = check("two_blocks_conformal.vtu", {"--against", (data / "two_boxes.obj").string()});
+  CHECK(j["check"]["pieces"] == 1);
+  CHECK(j["against"]["interface_quads"] == 0);
+  CHECK(j["verdict"] == "ok");
+  for (const char* bad : {"tet.vtu", "tet.msh", "version2.msh", "bad_node.msh"}) {
+    auto r = symhex::test::run_symhex({"check", (data / bad).string(), "--out", (dir / bad).string()});
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find(bad) != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / bad / "report.json"));
+  }
+}
