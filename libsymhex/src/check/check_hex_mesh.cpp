@@ -11,6 +11,7 @@
 #include "check/hex_mesh_faces.h"
 #include "symhex/check/scaled_jacobian.h"
 #include "symhex/core/error.h"
+#include "symhex/core/tolerance.h"
 
 namespace symhex {
 
@@ -210,7 +211,8 @@ CheckResult check_hex_mesh(const HexMesh& mesh, const CheckOptions& options) {
   BBox all;
   for (const Vec3& p : mesh.nodes)
     if (is_finite(p)) all.extend(p);
-  r.duplicate_tolerance_abs = options.duplicate_rel * all.diagonal();
+  // Never below the model's noise floor (float32 rounding of far-from-origin coordinates).
+  r.duplicate_tolerance_abs = std::max(options.duplicate_rel * all.diagonal(), make_tolerance(all).floor_abs());
   r.duplicate_nodes = detail::count_duplicate_nodes(mesh.nodes, all, r.duplicate_tolerance_abs, options.max_examples,
                                                     r.duplicate_examples);
   return r;

@@ -14,6 +14,7 @@
 #include "check/hex_mesh_faces.h"
 #include "symhex/check/check_hex_mesh.h"
 #include "symhex/core/error.h"
+#include "symhex/core/tolerance.h"
 
 namespace symhex {
 
@@ -125,7 +126,7 @@ CheckAgainstResult check_hex_mesh_against(const HexMesh& mesh, const Assembly& a
 
   // Boundary quads on an interface, and boundary-node distances.
   detail::HexMeshFaces faces = detail::collect_hex_mesh_faces(mesh, 0);
-  const double floor_abs = options.interface_rel * a.assembly_diagonal;
+  const double floor_abs = std::max(options.interface_rel * a.assembly_diagonal, make_tolerance(assembly.bbox()).floor_abs());
   std::vector<char> boundary_node(mesh.nodes.size(), 0);
   for (const auto& f : faces.boundary) {
     const Hex& hex = mesh.hexes[f.hex];

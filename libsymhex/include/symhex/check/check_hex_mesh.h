@@ -14,13 +14,15 @@
 namespace symhex {
 
 struct CheckOptions {
-  /// Nodes closer than this fraction of the mesh's bounding-box diagonal are duplicates.
+  /// Nodes closer than this fraction of the diagonal of the nodes' bounding box are duplicates
+  /// (never less than Tolerance::floor_abs() of that box).
   double duplicate_rel = 1e-6;
   /// Bins of the scaled-Jacobian histogram over [-1, 1].
   int histogram_bins = 20;
   /// Against an assembly: a boundary-quad centre lies on a component's surface when its distance
   /// is within max(interface_rel · L, interface_chord_factor · d_own), L the assembly diagonal and
-  /// d_own the centre's distance to the surface of its own component (the mesh's chord error there).
+  /// d_own the centre's distance to the surface of its own component (the mesh's chord error there);
+  /// never less than Tolerance::floor_abs() of the assembly box.
   double interface_rel = 1e-3;
   double interface_chord_factor = 3.0;
   /// How many example element indices to keep per defect.
@@ -49,7 +51,7 @@ struct CheckResult {
   std::size_t degenerate_hexes = 0;   ///< hexes repeating a node id
   std::size_t unused_nodes = 0;
   double duplicate_tolerance_abs = 0;
-  double min_edge_length = 0, mean_edge_length = 0, max_edge_length = 0;
+  double min_edge_length = 0, mean_edge_length = 0, max_edge_length = 0;  ///< over the 12 edges of every hex
   BBox bbox;                              ///< of the nodes used by hexes
   std::vector<std::size_t> histogram;     ///< hexes per scaled-Jacobian bin over [-1, 1]
   std::vector<double> component_volumes;  ///< per component id (empty without ids)
