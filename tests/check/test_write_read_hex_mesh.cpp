@@ -244,6 +244,31 @@ TEST_CASE("read_hex_mesh: files written by meshio (ascii, base64, zlib VTU; asci
   }
 }
 
+TEST_CASE("read_hex_mesh: appended raw / base64 VTU, compressed or not (as VTK and ParaView write)", "[check][io]") {
+  const HexMesh m = writer_fixture();
+  const fs::path dir = symhex::test::fresh_dir("vtk_appended");
+  write_vtu((dir / "ours.vtu").string(), m);
+  for (const char* variant : {"vtu-base64", "vtu-zlib"})
+    for (const char* encoding : {"raw", "base64"}) {
+      const fs::path inline_file = dir / (std::string(variant) + ".vtu");
+      const fs::path out = dir / (std::string(variant) + "-appended-" + encoding + ".vtu");
+      auto r = symhex::test::run_python(script("convert_meshio.py"), {(dir / "ours.vtu").string(), inline_file.string(), variant});
+      REQUIRE(r.exit_code == 0);
+      r = symhex::test::run_python(script("vtu_to_appended.py"), {inline_file.string(), out.string(), encoding});
+      INFO(variant << " " << encoding << ": " << r.err);
+      REQUIRE(r.exit_code == 0);
+      ReadHexMeshInfo info;
+      const HexMesh back = read_hex_mesh(out.string(), &info);
+      CHECK(info.format == "vtu-appended");
+      CHECK(back.nodes == m.nodes);
+      CHECK(back.hexes == m.hexes);
+      CHECK(back.component_ids == m.component_ids);
+      CHECK(back.kind_ids == m.kind_ids);
+      // meshio reads the raw ones too (an independent check of the converted file).
+      if (std::string(encoding) == "raw") CHECK(run_meshio(out)["hexahedra"].size() == m.hexes.size());
+    }
+}
+
 TEST_CASE("read_hex_mesh: a mesh made by Gmsh (ASCII and binary), boundary quads skipped", "[check][io]") {
   const fs::path dir = symhex::test::fresh_dir("gmsh_box");
   const bool binary = GENERATE(false, true);
