@@ -24,7 +24,7 @@ int run_baseline(const std::vector<std::string>& argv) {
   options.keep_boundary = args.flags.count("keep-boundary") > 0;
   options.keep_tetrahedra = true;
   if (!tet_baseline_available())
-    throw UsageError("baseline: symhex was built without TetGen (configure with -DSYMHEX_WITH_TETGEN=ON)");
+    throw UsageError("symhex was built without TetGen (configure with -DSYMHEX_WITH_TETGEN=ON)");
 
   OutputDir out(args.value("out"), args.positional);
   Timings timings;

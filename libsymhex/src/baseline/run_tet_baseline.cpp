@@ -42,17 +42,17 @@ bool tet_baseline_available() {
 double default_baseline_size(const Assembly& assembly, const BaselineOptions& options) {
   const double diagonal = assembly.bbox().diagonal();
   if (assembly.components.empty() || !(diagonal > 0))
-    throw InputError("baseline: the assembly is empty (no component with a non-degenerate box)");
+    throw InputError("the assembly is empty (no component with a non-degenerate box)");
   if (!(options.default_size_divisor > 0) || !std::isfinite(options.default_size_divisor))
-    throw UsageError("baseline: default_size_divisor must be a positive number");
+    throw UsageError("default_size_divisor must be a positive number");
   return diagonal / options.default_size_divisor;
 }
 
 std::string make_tetgen_switches(const BaselineOptions& options, double size_abs) {
   if (!std::isfinite(size_abs) || !(size_abs > 0))
-    throw UsageError("baseline: size " + std::to_string(size_abs) + " is not a positive number");
+    throw UsageError("size " + std::to_string(size_abs) + " is not a positive number");
   if (!std::isfinite(options.radius_edge_ratio) || !(options.radius_edge_ratio > 0))
-    throw UsageError("baseline: radius-edge ratio must be a positive number");
+    throw UsageError("radius-edge ratio must be a positive number");
   // Volume of a regular tetrahedron of edge H.
   const double max_volume = size_abs * size_abs * size_abs / (6.0 * std::sqrt(2.0));
   char buffer[128];
@@ -176,17 +176,17 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
 #ifndef SYMHEX_WITH_TETGEN
   (void)assembly;
   (void)options;
-  throw UsageError("baseline: symhex was built without TetGen (configure with -DSYMHEX_WITH_TETGEN=ON)");
+  throw UsageError("symhex was built without TetGen (configure with -DSYMHEX_WITH_TETGEN=ON)");
 #else
   // TetGen's own terminatetetgen() double-frees; terminate_tetgen.cpp replaces it.
   if (!detail::link_tetgen_terminate_fix())
-    throw InternalError("baseline: the TetGen error-path fix is not linked");
+    throw InternalError("the TetGen error-path fix is not linked");
   BaselineResult result;
   // 0 means "the default"; anything else non-positive or NaN is rejected by make_tetgen_switches.
   result.size = options.size_abs == 0 ? default_baseline_size(assembly, options) : options.size_abs;
   result.switches = make_tetgen_switches(options, result.size);  // validates the size
   const double max_volume = result.size * result.size * result.size / (6.0 * std::sqrt(2.0));
-  if (assembly.components.empty()) throw InputError("baseline: the assembly has no component");
+  if (assembly.components.empty()) throw InputError("the assembly has no component");
 
   double edge_length_sum = 0;
   for (std::size_t ci = 0; ci < assembly.components.size(); ++ci) {
@@ -194,7 +194,7 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
     const std::string where = "component '" + component.name + "'" +
                               (component.source.empty() ? "" : " (" + component.source + ")");
     if (component.mesh.triangles.empty() || component.mesh.vertices.size() < 4)
-      throw InputError("baseline: " + where + " has no closed surface to mesh");
+      throw InputError(where + " has no closed surface to mesh");
 
     tetgenio in, out;
     fill_tetgen_input(component.mesh, in);
@@ -202,7 +202,7 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
     std::vector<char> switches(result.switches.begin(), result.switches.end());
     switches.push_back('\0');
     if (!behavior.parse_commandline(switches.data()))
-      throw InternalError("baseline: TetGen rejected the switches '" + result.switches + "'");
+      throw InternalError("TetGen rejected the switches '" + result.switches + "'");
     behavior.maxvolume = max_volume;  // exact, whatever the printed digits
 
     const auto t0 = std::chrono::steady_clock::now();
@@ -212,17 +212,17 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
         tetrahedralize(&behavior, &in, &out);
       } catch (int code) {
         std::string said = summarize_tetgen_output(capture.finish());
-        throw GeometryError("baseline: TetGen failed on " + where + ": " + describe_tetgen_code(code) +
+        throw GeometryError("TetGen failed on " + where + ": " + describe_tetgen_code(code) +
                             " (TetGen code " + std::to_string(code) + ")" +
                             (said.empty() ? "" : ": " + said));
       } catch (const std::bad_alloc&) {
-        throw GeometryError("baseline: TetGen ran out of memory on " + where + " at size " +
+        throw GeometryError("TetGen ran out of memory on " + where + " at size " +
                             std::to_string(result.size));
       }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (out.numberofcorners != 4)
-      throw InternalError("baseline: TetGen returned " + std::to_string(out.numberofcorners) + "-node tets");
+      throw InternalError("TetGen returned " + std::to_string(out.numberofcorners) + "-node tets");
 
     BaselineComponentResult cr;
     cr.name = component.name;
@@ -239,7 +239,7 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
     for (std::size_t i = 0; i < 4 * cr.tetrahedra; ++i) {
       const int v = tl[i] - out.firstnumber;
       if (v < 0 || static_cast<std::size_t>(v) >= n_points)
-        throw InternalError("baseline: TetGen returned a tet corner out of range on " + where);
+        throw InternalError("TetGen returned a tet corner out of range on " + where);
       if (local[v] == UINT32_MAX) {
         local[v] = static_cast<std::uint32_t>(used.size());
         used.push_back(static_cast<std::uint32_t>(v));
