@@ -80,3 +80,37 @@ TEST_CASE("against: components mapped by index when names differ, error on an em
   CHECK(r.against.interface_quads == 0);
   CHECK_THROWS_AS(check_hex_mesh_against(m, Assembly{}), InputError);
 }
+
+TEST_CASE("against: a thin conformal layer beside a flush contact is not an interface", "[check]") {
+  // Two boxes stacked; the hex layers next to the shared face are 5e-4 thick, so the side-wall
+  // quads there have centres 2.5e-4 from the other box (below 1e-3 of the diagonal).
+  HexMesh m = symhex::test::make_block_mesh(2, 2, 3, {0, 0, 0}, {1, 1, 1});
+  for (auto& p : m.nodes)
+    if (std::abs(p.z - 2.0 / 3) < 1e-12) p.z = 1 - 5e-4;
+  m.component_ids.assign(m.hexes.size(), 0);
+  HexMesh u = symhex::test::make_block_mesh(2, 2, 3, {0, 0, 1}, {1, 1, 2});
+  for (auto& p : u.nodes)
+    if (std::abs(p.z - 4.0 / 3) < 1e-12) p.z = 1 + 5e-4;
+  u.component_ids.assign(u.hexes.size(), 1);
+  symhex::test::append_mesh(m, u);
+  merge_coincident_nodes(m, 1e-9);
+  m.component_names = {"lower", "upper"};
+  Assembly input;
+  input.components.push_back({"lower", "", 0, models::make_box({0, 0, 0}, {1, 1, 1})});
+  input.components.push_back({"upper", "", 0, models::make_box({0, 0, 1}, {1, 1, 2})});
+  const CheckAgainstResult r = check_hex_mesh_against(m, input);
+  CHECK(r.check.ok());
+  CHECK(r.check.pieces == 1);
+  CHECK(r.against.interface_quads == 0);
+  // The same mesh cut apart at the shared face (nodes duplicated, no merge): caught.
+  HexMesh cut = symhex::test::make_block_mesh(2, 2, 3, {0, 0, 0}, {1, 1, 1});
+  for (auto& p : cut.nodes)
+    if (std::abs(p.z - 2.0 / 3) < 1e-12) p.z = 1 - 5e-4;
+  cut.component_ids.assign(cut.hexes.size(), 0);
+  HexMesh cu = symhex::test::make_block_mesh(3, 3, 3, {0, 0, 1}, {1, 1, 2});
+  cu.component_ids.assign(cu.hexes.size(), 1);
+  symhex::test::append_mesh(cut, cu);
+  merge_coincident_nodes(cut, 1e-9);
+  cut.component_names = {"lower", "upper"};
+  CHECK(check_hex_mesh_against(cut, input).against.interface_quads == 4 + 9);
+}

@@ -126,7 +126,8 @@ CheckAgainstResult check_hex_mesh_against(const HexMesh& mesh, const Assembly& a
 
   // Boundary quads on an interface, and boundary-node distances.
   detail::HexMeshFaces faces = detail::collect_hex_mesh_faces(mesh, 0);
-  const double floor_abs = std::max(options.interface_rel * a.assembly_diagonal, make_tolerance(assembly.bbox()).floor_abs());
+  const double noise_abs = make_tolerance(assembly.bbox()).floor_abs();
+  const double floor_abs = std::max(options.interface_rel * a.assembly_diagonal, noise_abs);
   std::vector<char> boundary_node(mesh.nodes.size(), 0);
   for (const auto& f : faces.boundary) {
     const Hex& hex = mesh.hexes[f.hex];
@@ -137,12 +138,17 @@ CheckAgainstResult check_hex_mesh_against(const HexMesh& mesh, const Assembly& a
       boundary_node[hex[lf[k]]] = 1;
     }
     centre *= 0.25;
+    // A free quad beside a flush contact has its centre half an element from the other surface:
+    // keep the floor below a quarter of its shortest edge so thin layers are not flagged.
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) shortest = std::min(shortest, distance(mesh.nodes[hex[lf[k]]], mesh.nodes[hex[lf[(k + 1) % 4]]]));
+    const double quad_floor = std::max(noise_abs, std::min(floor_abs, 0.25 * shortest));
     const int own = owner(f.hex);
     bool on_interface = false;
     if (own >= 0) {
       // On the surface of a component other than its own (within the local chord error).
       const double d_own = surfaces[own].distance(centre);
-      const double tol = std::max(floor_abs, options.interface_chord_factor * (std::isfinite(d_own) ? d_own : 0.0));
+      const double tol = std::max(quad_floor, options.interface_chord_factor * (std::isfinite(d_own) ? d_own : 0.0));
       for (std::size_t c = 0; c < nc && !on_interface; ++c) {
         if (static_cast<int>(c) == own || surfaces[c].box_distance(centre) > tol) continue;
         on_interface = surfaces[c].distance(centre) <= tol;
@@ -151,12 +157,12 @@ CheckAgainstResult check_hex_mesh_against(const HexMesh& mesh, const Assembly& a
       // Without ownership: on the surfaces of two different components.
       double d1 = std::numeric_limits<double>::infinity(), d2 = d1;
       for (std::size_t c = 0; c < nc; ++c) {
-        if (surfaces[c].box_distance(centre) > std::max(d2, floor_abs) && std::isfinite(d2)) continue;
+        if (surfaces[c].box_distance(centre) > std::max(d2, quad_floor) && std::isfinite(d2)) continue;
         const double d = surfaces[c].distance(centre);
         if (d < d1) { d2 = d1; d1 = d; }
         else if (d < d2) d2 = d;
       }
-      const double tol = std::max(floor_abs, options.interface_chord_factor * d1);
+      const double tol = std::max(quad_floor, options.interface_chord_factor * d1);
       on_interface = d2 <= tol;
     }
     if (on_interface) {

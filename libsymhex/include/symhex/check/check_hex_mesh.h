@@ -20,9 +20,10 @@ struct CheckOptions {
   /// Bins of the scaled-Jacobian histogram over [-1, 1].
   int histogram_bins = 20;
   /// Against an assembly: a boundary-quad centre lies on a component's surface when its distance
-  /// is within max(interface_rel · L, interface_chord_factor · d_own), L the assembly diagonal and
-  /// d_own the centre's distance to the surface of its own component (the mesh's chord error there);
-  /// never less than Tolerance::floor_abs() of the assembly box.
+  /// is within max(min(interface_rel · L, e_min / 4), interface_chord_factor · d_own), L the
+  /// assembly diagonal, e_min the quad's shortest edge (a free quad beside a flush contact is half
+  /// an element away) and d_own the centre's distance to the surface of its own component (the
+  /// mesh's chord error there); never less than Tolerance::floor_abs() of the assembly box.
   double interface_rel = 1e-3;
   double interface_chord_factor = 3.0;
   /// How many example element indices to keep per defect.
