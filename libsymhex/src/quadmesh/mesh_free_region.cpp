@@ -1,16 +1,15 @@
 // The guaranteed all-quad method: a constrained Delaunay triangulation on every other
-// boundary node (no boundary node is ever added: CGAL's no-edge-refinement mesher), then
+// boundary node (no boundary node is ever added: interior points only), then
 // each triangle split into three quads through its centroid and edge midpoints, where the
 // "midpoint" of a boundary edge is the fine node that was skipped.
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
-#include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesh_vertex_base_2.h>
-#include <CGAL/Delaunay_mesher_no_edge_refinement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -30,16 +29,18 @@ using Fb = CGAL::Triangulation_face_base_with_info_2<
     int, K, CGAL::Delaunay_mesh_face_base_2<K, CGAL::Constrained_triangulation_face_base_2<K>>>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
-using Criteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
 
 std::uint64_t edge_key(std::uint64_t a, std::uint64_t b) {
   if (a > b) std::swap(a, b);
   return (a << 32) | b;
 }
 
-double turn_deviation(const Vec2& a, const Vec2& b, const Vec2& c) {
+// How much a node wants to be a triangle vertex: its turn, counted thrice when reflex
+// (a skipped reflex node lies inside its coarse triangle and tangles the split).
+double reflex_weighted_turn(const Vec2& a, const Vec2& b, const Vec2& c) {
   Vec2 u = b - a, v = c - b;
-  return std::abs(std::atan2(cross(u, v), dot(u, v)));
+  double t = std::atan2(cross(u, v), dot(u, v));
+  return t < 0 ? -3 * t : t;
 }
 
 // Faces inside the region: odd nesting depth, counted in constrained-edge crossings from
@@ -76,6 +77,65 @@ void mark_domain(Cdt& cdt) {
     f->set_in_domain(!cdt.is_infinite(f) && f->info() % 2 == 1);
 }
 
+// Interior points on a triangular lattice of spacing `s` (the coarse size: each triangle
+// becomes quads of half its size), kept only inside the domain and at least s/2 from the
+// coarse boundary. No point is ever put on a boundary edge, so the boundary stays frozen.
+// (CGAL's no-edge-refinement mesher may put circumcentres across a constraint, outside
+// the domain; a lattice cannot.)
+void insert_interior_points(Cdt& cdt, double s) {
+  std::vector<std::pair<K::Point_2, K::Point_2>> segs;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
+    if (!cdt.is_constrained(*e)) continue;
+    auto a = e->first->vertex(cdt.cw(e->second))->point(), b = e->first->vertex(cdt.ccw(e->second))->point();
+    segs.push_back({a, b});
+    x0 = std::min({x0, a.x(), b.x()}); x1 = std::max({x1, a.x(), b.x()});
+    y0 = std::min({y0, a.y(), b.y()}); y1 = std::max({y1, a.y(), b.y()});
+  }
+  if (segs.empty() || !(s > 0)) return;
+  const double cell = s;
+  const long nx = static_cast<long>((x1 - x0) / cell) + 1, ny = static_cast<long>((y1 - y0) / cell) + 1;
+  if (nx * ny > 200000000L) throw GeometryError("free quad mesher: size too small for the region");
+  std::vector<std::vector<std::uint32_t>> bucket(static_cast<std::size_t>(nx * ny));
+  auto cx = [&](double x) { return std::clamp(static_cast<long>((x - x0) / cell), 0L, nx - 1); };
+  auto cy = [&](double y) { return std::clamp(static_cast<long>((y - y0) / cell), 0L, ny - 1); };
+  for (std::uint32_t k = 0; k < segs.size(); ++k) {
+    const auto& [a, b] = segs[k];
+    for (long j = cy(std::min(a.y(), b.y())); j <= cy(std::max(a.y(), b.y())); ++j)
+      for (long i = cx(std::min(a.x(), b.x())); i <= cx(std::max(a.x(), b.x())); ++i)
+        bucket[static_cast<std::size_t>(j * nx + i)].push_back(k);
+  }
+  auto far_from_boundary = [&](double px, double py, double d) {
+    for (long j = cy(py - d); j <= cy(py + d); ++j)
+      for (long i = cx(px - d); i <= cx(px + d); ++i)
+        for (std::uint32_t k : bucket[static_cast<std::size_t>(j * nx + i)]) {
+          const auto& [a, b] = segs[k];
+          double ux = b.x() - a.x(), uy = b.y() - a.y(), wx = px - a.x(), wy = py - a.y();
+          double l2 = ux * ux + uy * uy;
+          double t = l2 > 0 ? std::clamp((wx * ux + wy * uy) / l2, 0.0, 1.0) : 0.0;
+          double dx = wx - t * ux, dy = wy - t * uy;
+          if (dx * dx + dy * dy < d * d) return false;
+        }
+    return true;
+  };
+  std::vector<K::Point_2> pts;
+  const double dy = s * 0.8660254037844386;
+  Cdt::Face_handle hint;
+  for (long j = 0; y0 + (j + 0.5) * dy < y1; ++j) {
+    double py = y0 + (j + 0.5) * dy;
+    for (long i = 0;; ++i) {
+      double px = x0 + (i + (j % 2 ? 0.5 : 0.0)) * s;
+      if (px > x1) break;
+      if (!far_from_boundary(px, py, 0.5 * s)) continue;
+      K::Point_2 p(px, py);
+      hint = cdt.locate(p, hint);
+      if (hint == Cdt::Face_handle() || cdt.is_infinite(hint) || !hint->is_in_domain()) continue;
+      pts.push_back(p);
+    }
+  }
+  cdt.insert(pts.begin(), pts.end());
+}
+
 }  // namespace
 
 std::vector<Quad> mesh_free_region(std::vector<Vec2>& nodes, const RegionBoundary& boundary, double size) {
@@ -90,7 +150,7 @@ std::vector<Quad> mesh_free_region(std::vector<Vec2>& nodes, const RegionBoundar
     // Keep the sharper corners as triangle vertices: a skipped node becomes a split point.
     double score[2] = {0, 0};
     for (std::size_t k = 0; k < n; ++k)
-      score[k % 2] += turn_deviation(nodes[loop[(k + n - 1) % n]], nodes[loop[k]], nodes[loop[(k + 1) % n]]);
+      score[k % 2] += reflex_weighted_turn(nodes[loop[(k + n - 1) % n]], nodes[loop[k]], nodes[loop[(k + 1) % n]]);
     const std::size_t offset = score[1] > score[0] ? 1 : 0;
     std::vector<Cdt::Vertex_handle> vh;
     for (std::size_t k = offset; k < n; k += 2) {
@@ -111,7 +171,8 @@ std::vector<Quad> mesh_free_region(std::vector<Vec2>& nodes, const RegionBoundar
     throw GeometryError("free quad mesher: the boundary on every other node crosses itself; "
                         "use a finer boundary near thin parts");
   mark_domain(cdt);
-  CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, Criteria(0.125, 2.0 * size), true);
+  insert_interior_points(cdt, 2.0 * size);
+  mark_domain(cdt);
   std::size_t constrained = 0;
   for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
     if (cdt.is_constrained(*e)) ++constrained;

@@ -211,6 +211,7 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
     const std::string where = "quadmesh: " + region_name(in, r);
     if (rg.loops.empty()) throw InputError(where + ": no boundary loop");
     std::vector<Segment> segs;
+    std::vector<std::vector<Vec2>> geoms;
     double alpha_min = kPi;
     for (std::size_t l = 0; l < rg.loops.size(); ++l) {
       const auto& loop = rg.loops[l];
@@ -235,11 +236,7 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
       }
       if (geom.size() < 3)
         throw InputError(where + ": loop " + std::to_string(l) + " has fewer than 3 points");
-      double area = signed_area(geom);
-      if (l == 0 && !(area > 0))
-        throw InputError(where + ": outer loop is clockwise (or has no area); expected counter-clockwise");
-      if (l > 0 && !(area < 0))
-        throw InputError(where + ": hole " + std::to_string(l - 1) + " is counter-clockwise (or has no area); expected clockwise");
+      geoms.push_back(geom);
       for (std::size_t k = 0; k < geom.size(); ++k) {
         const Vec2& a = geom[(k + geom.size() - 1) % geom.size()];
         const Vec2& b = geom[k];
@@ -250,6 +247,13 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
       }
     }
     check_simple(segs, where);
+    for (std::size_t l = 0; l < geoms.size(); ++l) {
+      double area = signed_area(geoms[l]);
+      if (l == 0 && !(area > 0))
+        throw InputError(where + ": outer loop is clockwise (or has no area); expected counter-clockwise");
+      if (l > 0 && !(area < 0))
+        throw InputError(where + ": hole " + std::to_string(l - 1) + " is counter-clockwise (or has no area); expected clockwise");
+    }
     plans[r].alpha_min = alpha_min;
   }
   // --- interval problem ---
@@ -327,10 +331,6 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
         ++sum;
       }
     }
-    // (Sub)mapping candidates: one loop; corners classified from the curve end tangents.
-    if (rg.loops.size() != 1 || !(options.allow_mapped || options.allow_submapped)) continue;
-    const auto& loop = rg.loops[0];
-    const std::size_t m = loop.size();
     auto tangent_in = [&](const CurveRef& ref) {  // direction arriving at the use's end
       const auto& p = poly[static_cast<std::size_t>(ref.curve)];
       return ref.reversed ? p[0] - p[1] : p[p.size() - 1] - p[p.size() - 2];
@@ -339,12 +339,40 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
       const auto& p = poly[static_cast<std::size_t>(ref.curve)];
       return ref.reversed ? p[p.size() - 2] - p[p.size() - 1] : p[1] - p[0];
     };
+    auto junction_turn = [&](const std::vector<CurveRef>& loop, std::size_t k) {
+      Vec2 u = tangent_in(loop[(k + loop.size() - 1) % loop.size()]), v = tangent_out(loop[k]);
+      return std::atan2(cross(u, v), dot(u, v));  // left turn, (-π, π]
+    };
+    // (Sub)mapping candidates: one loop; corners classified from the curve end tangents.
+    const bool candidate = rg.loops.size() == 1 && (options.allow_mapped || options.allow_submapped);
+    if (!candidate) {
+      // Free region: sharp corners should be triangle vertices of the split, not skipped
+      // nodes, so ask (softly) for an even count between consecutive sharp corners.
+      for (std::size_t l = 0; l < rg.loops.size(); ++l) {
+        const auto& loop = rg.loops[l];
+        std::vector<std::size_t> sharp;
+        for (std::size_t k = 0; k < loop.size(); ++k)
+          if (std::abs(junction_turn(loop, k)) > options.sharp_corner_rad) sharp.push_back(k);
+        if (sharp.size() < 2) continue;
+        for (std::size_t a = 0; a < sharp.size(); ++a) {
+          std::vector<int> between;
+          for (std::size_t k = sharp[a]; k != sharp[(a + 1) % sharp.size()]; k = (k + 1) % loop.size())
+            between.push_back(loop[k].curve);
+          IntervalConstraint c = make_even_sum(between, region_name(in, r) + ": even count between sharp corners");
+          c.hard = false;
+          c.weight = options.soft_weight;
+          prob.constraints.push_back(c);
+        }
+      }
+      continue;
+    }
+    const auto& loop = rg.loops[0];
+    const std::size_t m = loop.size();
     std::vector<int> turn(m);
     bool ok = true;
     int ends = 0, total = 0;
     for (std::size_t k = 0; k < m && ok; ++k) {
-      Vec2 u = tangent_in(loop[(k + m - 1) % m]), v = tangent_out(loop[k]);
-      double t = std::atan2(cross(u, v), dot(u, v));  // left turn, (-π, π]
+      double t = junction_turn(loop, k);
       int q = static_cast<int>(std::lround(t / (kPi / 2)));
       if (std::abs(t - q * kPi / 2) > options.corner_tolerance_rad) ok = false;
       if (q == -2 && t > 0) q = 2;

@@ -27,16 +27,24 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
   glp_prob* lp = glp_create_prob();
   glp_set_obj_dir(lp, GLP_MIN);
   const int n = static_cast<int>(p.curves.size());
+  // Bounded counts keep branch and bound finite: far above any sensible target.
+  std::vector<double> lower(static_cast<std::size_t>(n)), upper(static_cast<std::size_t>(n));
+  double largest_value = 0;
+  for (const auto& c : p.constraints) largest_value = std::max(largest_value, std::abs(static_cast<double>(c.value)));
+  for (int i = 0; i < n; ++i) {
+    lower[static_cast<std::size_t>(i)] = std::max(0, p.curves[static_cast<std::size_t>(i)].min);
+    upper[static_cast<std::size_t>(i)] =
+        std::max(lower[static_cast<std::size_t>(i)], std::ceil(8 * p.curves[static_cast<std::size_t>(i)].target) + 64 + largest_value);
+  }
   // Columns: n counts, n deviations, then per constraint an integer multiplier (modulus)
   // and, for soft ones, two slacks.
   int col = glp_add_cols(lp, 2 * n);
   for (int i = 0; i < n; ++i) {
     const IntervalCurve& c = p.curves[static_cast<std::size_t>(i)];
     glp_set_col_kind(lp, col + i, GLP_IV);
-    glp_set_col_bnds(lp, col + i, GLP_LO, std::max(0, c.min), 0);
+    glp_set_col_bnds(lp, col + i, GLP_DB, lower[static_cast<std::size_t>(i)], upper[static_cast<std::size_t>(i)]);
     glp_set_col_bnds(lp, col + n + i, GLP_LO, 0, 0);
-    double t = std::max(c.target, 1e-3);
-    glp_set_obj_coef(lp, col + n + i, with_objective ? c.weight / t : 0.0);
+    glp_set_obj_coef(lp, col + n + i, with_objective ? c.weight : 0.0);
   }
   std::vector<int> ia{0}, ja{0};
   std::vector<double> ar{0};
@@ -49,10 +57,22 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
       ar.push_back(v);
     }
   };
+  // Deviation cost e_i >= f((n_i - t_i) / t_i) with f convex: |x| plus a piecewise-linear
+  // x² (tangents), so an excess spreads over many curves instead of piling on one.
+  static const double kTangents[] = {0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 5, 8, 13};
   for (int i = 0; i < n; ++i) {
-    double t = p.curves[static_cast<std::size_t>(i)].target;
-    add_row({{col + n + i, 1.0}, {col + i, -1.0}}, GLP_LO, -t, 0);  // d >= t - n
-    add_row({{col + n + i, 1.0}, {col + i, 1.0}}, GLP_LO, t, 0);    // d >= n - t
+    double t = std::max(p.curves[static_cast<std::size_t>(i)].target, 1e-3);
+    // |x| ≤ e: e·t ± n ≥ ±t.
+    add_row({{col + n + i, t}, {col + i, -1.0}}, GLP_LO, -t, 0);
+    add_row({{col + n + i, t}, {col + i, 1.0}}, GLP_LO, t, 0);
+    for (double x0 : kTangents) {
+      for (double sgn : {-1.0, 1.0}) {
+        // Tangent of |x| + x² at x = sgn·x0: e >= (1 + 2 x0)·sgn·x − x0².
+        double slope = (1 + 2 * x0) * sgn;
+        // e − slope·(n − t)/t ≥ −x0²  ⇔  e·t − slope·n ≥ −x0²·t − slope·t
+        add_row({{col + n + i, t}, {col + i, -slope}}, GLP_LO, -x0 * x0 * t - slope * t, 0);
+      }
+    }
   }
   for (std::size_t k = 0; k < p.constraints.size(); ++k) {
     const IntervalConstraint& c = p.constraints[k];
@@ -69,9 +89,15 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
     for (auto& e : merged)
       if (e.second != 0) terms.push_back(e);
     if (c.modulus > 0) {
+      double lo = -c.value, hi = -c.value;
+      for (auto& e : terms) {
+        int i = e.first - col;
+        lo += e.second * (e.second > 0 ? lower[static_cast<std::size_t>(i)] : upper[static_cast<std::size_t>(i)]);
+        hi += e.second * (e.second > 0 ? upper[static_cast<std::size_t>(i)] : lower[static_cast<std::size_t>(i)]);
+      }
       int m = glp_add_cols(lp, 1);
       glp_set_col_kind(lp, m, GLP_IV);
-      glp_set_col_bnds(lp, m, GLP_FR, 0, 0);
+      glp_set_col_bnds(lp, m, GLP_DB, std::floor(lo / c.modulus) - 1, std::ceil(hi / c.modulus) + 1);
       terms.emplace_back(m, -static_cast<double>(c.modulus));
     }
     if (!c.hard) {
@@ -91,15 +117,24 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
   parm.presolve = GLP_ON;
   parm.msg_lev = GLP_MSG_OFF;
   parm.tm_lim = static_cast<int>(options.time_limit_s * 1000);
-  parm.mip_gap = 1e-6;
+  // The objective is a heuristic trade-off: a solution within 1 % of the bound is as
+  // good as optimal, and proving optimality among many near-ties is what costs time.
+  parm.mip_gap = 1e-2;
+  parm.fp_heur = GLP_ON;
+  parm.gmi_cuts = GLP_ON;
+  parm.mir_cuts = GLP_ON;
   int ret = glp_intopt(lp, &parm);
   GlpkSolve out;
   int status = glp_mip_status(lp);
-  if ((ret == 0 || ret == GLP_ETMLIM) && (status == GLP_OPT || status == GLP_FEAS)) {
+  if ((ret == 0 || ret == GLP_ETMLIM || ret == GLP_EMIPGAP) && (status == GLP_OPT || status == GLP_FEAS)) {
     out.feasible = true;
     out.objective = glp_mip_obj_val(lp);
     for (int i = 0; i < n; ++i) out.counts.push_back(static_cast<int>(std::lround(glp_mip_col_val(lp, col + i))));
-  } else if (ret != 0 && ret != GLP_ENOPFS && ret != GLP_ENODFS && ret != GLP_ETMLIM) {
+  } else if (ret == GLP_ETMLIM) {
+    glp_delete_prob(lp);
+    throw GeometryError("interval assignment: no feasible solution found within the time limit of " +
+                        std::to_string(options.time_limit_s) + " s");
+  } else if (ret != 0 && ret != GLP_ENOPFS && ret != GLP_ENODFS) {
     glp_delete_prob(lp);
     throw InternalError("interval assignment: GLPK failed with code " + std::to_string(ret));
   }

@@ -8,8 +8,10 @@
 ///     Σ_k coefficients[k] · n_{curves[k]}  =  value + modulus · m,   m an integer
 ///
 /// with modulus 0 for a plain linear equation. Hard constraints must hold; a soft one
-/// costs weight · |violation|. The objective is Σ_i weight_i · |n_i − target_i| / target_i
-/// plus the soft penalties, minimised exactly as a small integer program (GLPK).
+/// costs weight · |violation|. The objective is Σ_i weight_i · f((n_i − target_i) / target_i)
+/// with f(x) = |x| + x² (piecewise linear, so an excess spreads over many curves rather than
+/// piling onto one) plus the soft penalties, minimised as a small integer program (GLPK).
+/// Counts are bounded by 8 · target + 64 + max |value|.
 ///
 /// Typical constraints (the helpers below build them):
 ///   - equal counts: shared edges, linking sides of a swept cell, periodic sides  (make_equal)

@@ -32,8 +32,13 @@ struct QuadMeshOptions {
   /// A corner classifies as end/side/corner/reversal when its interior angle is within
   /// this of 90°/180°/270°/360° (radians); otherwise the region is not (sub)mappable.
   double corner_tolerance_rad = 0.7854;
+  /// Free regions: a junction turning more than this (radians) is a sharp corner; interval
+  /// assignment softly asks for an even count between consecutive sharp corners so all of
+  /// them become triangle vertices of the split (a skipped reflex corner makes poor quads).
+  double sharp_corner_rad = 0.6109;
   int smoothing_iterations = 30;   ///< free regions: passes of constrained smoothing
-  double soft_weight = 2.0;        ///< cost of one interval of violated loop equation
+  double soft_weight = 4.0;        ///< cost of one interval of violated loop equation (a curve
+                                   ///< doubling its target count costs 2)
   IntervalOptions intervals;
 };
 
