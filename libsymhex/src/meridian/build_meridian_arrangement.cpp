@@ -97,29 +97,43 @@ PolygonSet profile_polygon_set(const ComponentProfile& p) {
   return outer;
 }
 
-/// Snaps the loops of different components onto each other within tol: vertices first,
-/// then T-junctions, so coinciding pieces become bitwise identical segments.
-void snap_profiles(std::vector<ComponentProfile>& profiles, double tol) {
-  struct Ref { std::size_t p, l, i; };
+/// A polyline of the arrangement: a closed profile loop, an open chain of a component whose
+/// profile is incomplete, or a footprint loop. Snapping works across different groups.
+struct Polyline {
+  std::vector<Vec2> pts;
+  std::vector<std::int32_t> seg_face;  // face per segment (-1 on the axis)
+  bool closed = true;
+  std::int32_t group = 0;
+  std::int32_t component = -1;
+  std::int32_t footprint = -1;  // footprint index, -1 for profiles and chains
+};
+
+/// Snaps polylines of different groups onto each other within tol: vertices first, then
+/// T-junctions, so coinciding pieces become bitwise identical segments.
+void snap_polylines(std::vector<Polyline>& lines, double tol) {
+  struct Ref { std::size_t l, i; };
   std::vector<Ref> refs;
-  for (std::size_t p = 0; p < profiles.size(); ++p)
-    for (std::size_t l = 0; l < profiles[p].loops.size(); ++l)
-      for (std::size_t i = 0; i < profiles[p].loops[l].size(); ++i) refs.push_back({p, l, i});
-  auto at = [&](const Ref& r) -> Vec2& { return profiles[r.p].loops[r.l][r.i]; };
+  for (std::size_t l = 0; l < lines.size(); ++l)
+    for (std::size_t i = 0; i < lines[l].pts.size(); ++i) refs.push_back({l, i});
+  auto at = [&](const Ref& r) -> Vec2& { return lines[r.l].pts[r.i]; };
+  // Ends of open chains also join chains of their own component (they meet at a circle).
+  auto is_end = [&](const Ref& r) { return !lines[r.l].closed && (r.i == 0 || r.i + 1 == lines[r.l].pts.size()); };
   const double cell = 2 * tol;
   auto key = [&](std::int64_t x, std::int64_t y) { return x * 73856093LL ^ y * 19349663LL; };
-  // 1. vertex clusters across components: the first vertex (lowest component) wins.
+  auto cx_of = [&](double v) { return static_cast<std::int64_t>(std::floor(v / cell)); };
+  // 1. vertex clusters across groups: the first vertex (lowest polyline) wins.
   std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
   for (std::size_t k = 0; k < refs.size(); ++k) {
     Vec2& v = at(refs[k]);
-    const std::int64_t cx = static_cast<std::int64_t>(std::floor(v.x / cell)), cy = static_cast<std::int64_t>(std::floor(v.y / cell));
+    const std::int64_t cx = cx_of(v.x), cy = cx_of(v.y);
     bool snapped = false;
     for (int dx = -1; dx <= 1 && !snapped; ++dx)
       for (int dy = -1; dy <= 1 && !snapped; ++dy) {
         auto it = grid.find(key(cx + dx, cy + dy));
         if (it == grid.end()) continue;
         for (std::size_t o : it->second)
-          if (refs[o].p != refs[k].p && norm(at(refs[o]) - v) <= tol) {
+          if ((lines[refs[o].l].group != lines[refs[k].l].group || (is_end(refs[o]) && is_end(refs[k]))) &&
+              norm(at(refs[o]) - v) <= tol) {
             v = at(refs[o]);
             snapped = true;
             break;
@@ -127,50 +141,47 @@ void snap_profiles(std::vector<ComponentProfile>& profiles, double tol) {
       }
     if (!snapped) grid[key(cx, cy)].push_back(k);
   }
-  // 2. T-junctions: a vertex of another component within tol of a segment's interior is inserted.
-  std::vector<std::pair<Vec2, std::size_t>> all;  // point, component
-  for (const Ref& r : refs) all.push_back({at(r), r.p});
+  // 2. T-junctions: a vertex of another group within tol of a segment's interior is inserted.
+  std::vector<std::pair<Vec2, std::int32_t>> all;  // point, group
+  for (const Ref& r : refs) all.push_back({at(r), lines[r.l].group});
   std::unordered_map<std::int64_t, std::vector<std::size_t>> vgrid;
-  for (std::size_t k = 0; k < all.size(); ++k)
-    vgrid[key(static_cast<std::int64_t>(std::floor(all[k].first.x / cell)), static_cast<std::int64_t>(std::floor(all[k].first.y / cell)))].push_back(k);
-  for (std::size_t p = 0; p < profiles.size(); ++p)
-    for (std::size_t l = 0; l < profiles[p].loops.size(); ++l) {
-      auto& L = profiles[p].loops[l];
-      auto& F = profiles[p].segment_faces[l];
-      std::vector<Vec2> nl;
-      std::vector<std::int32_t> nf;
-      for (std::size_t i = 0; i < L.size(); ++i) {
-        const Vec2 a = L[i], b = L[(i + 1) % L.size()];
-        nl.push_back(a);
-        nf.push_back(F[i]);
-        const double len = norm(b - a);
-        if (!(len > 0)) continue;
-        const Vec2 d = (b - a) * (1.0 / len);
-        std::vector<std::pair<double, Vec2>> ins;
-        const std::int64_t x0 = static_cast<std::int64_t>(std::floor((std::min(a.x, b.x) - tol) / cell)),
-                           x1 = static_cast<std::int64_t>(std::floor((std::max(a.x, b.x) + tol) / cell)),
-                           y0 = static_cast<std::int64_t>(std::floor((std::min(a.y, b.y) - tol) / cell)),
-                           y1 = static_cast<std::int64_t>(std::floor((std::max(a.y, b.y) + tol) / cell));
-        if ((x1 - x0 + 1) * (y1 - y0 + 1) > 4000000) continue;
-        for (auto x = x0; x <= x1; ++x)
-          for (auto y = y0; y <= y1; ++y) {
-            auto it = vgrid.find(key(x, y));
-            if (it == vgrid.end()) continue;
-            for (std::size_t k : it->second) {
-              if (all[k].second == p) continue;
-              const Vec2 v = all[k].first;
-              const double t = dot(v - a, d);
-              if (t <= tol || t >= len - tol) continue;
-              if (detail::point_segment_distance(v, a, b) <= tol) ins.push_back({t, v});
-            }
+  for (std::size_t k = 0; k < all.size(); ++k) vgrid[key(cx_of(all[k].first.x), cx_of(all[k].first.y))].push_back(k);
+  for (auto& line : lines) {
+    const auto& L = line.pts;
+    const std::size_t nseg = line.closed ? L.size() : (L.empty() ? 0 : L.size() - 1);
+    std::vector<Vec2> nl;
+    std::vector<std::int32_t> nf;
+    for (std::size_t i = 0; i < nseg; ++i) {
+      const Vec2 a = L[i], b = L[(i + 1) % L.size()];
+      nl.push_back(a);
+      nf.push_back(line.seg_face[i]);
+      const double len = norm(b - a);
+      if (!(len > 0)) continue;
+      const Vec2 d = (b - a) * (1.0 / len);
+      std::vector<std::pair<double, Vec2>> ins;
+      const std::int64_t x0 = cx_of(std::min(a.x, b.x) - tol), x1 = cx_of(std::max(a.x, b.x) + tol),
+                         y0 = cx_of(std::min(a.y, b.y) - tol), y1 = cx_of(std::max(a.y, b.y) + tol);
+      if ((x1 - x0 + 1) * (y1 - y0 + 1) > 4000000) continue;
+      for (auto x = x0; x <= x1; ++x)
+        for (auto y = y0; y <= y1; ++y) {
+          auto it = vgrid.find(key(x, y));
+          if (it == vgrid.end()) continue;
+          for (std::size_t k : it->second) {
+            if (all[k].second == line.group) continue;
+            const Vec2 v = all[k].first;
+            const double t = dot(v - a, d);
+            if (t <= tol || t >= len - tol) continue;
+            if (detail::point_segment_distance(v, a, b) <= tol) ins.push_back({t, v});
           }
-        std::sort(ins.begin(), ins.end(), [](const auto& u, const auto& w) { return u.first < w.first; });
-        for (const auto& [t, v] : ins)
-          if (!(nl.back() == v)) { nl.push_back(v); nf.push_back(F[i]); }
-      }
-      L = std::move(nl);
-      F = std::move(nf);
+        }
+      std::sort(ins.begin(), ins.end(), [](const auto& u, const auto& w) { return u.first < w.first; });
+      for (const auto& [t, v] : ins)
+        if (!(nl.back() == v)) { nl.push_back(v); nf.push_back(line.seg_face[i]); }
     }
+    if (!line.closed && !L.empty()) nl.push_back(L.back());
+    line.pts = std::move(nl);
+    line.seg_face = std::move(nf);
+  }
 }
 
 std::vector<Footprint> compute_footprints(const TriangleMesh& mesh, std::int32_t component, const CylindricalFrame& frame,
@@ -201,17 +212,34 @@ std::vector<Footprint> compute_footprints(const TriangleMesh& mesh, std::int32_t
   ps.join(tris.begin(), tris.end());
   std::vector<PolygonWithHoles> pwh;
   ps.polygons_with_holes(std::back_inserter(pwh));
+  // The images of the instances of a pattern coincide up to rounding: drop vertices closer
+  // than the floor to their predecessor and those on a straight line within it.
+  const double eps = 10 * tol.floor_abs();
+  auto clean = [&](std::vector<Vec2> L) {
+    for (bool changed = true; changed && L.size() > 3;) {
+      changed = false;
+      for (std::size_t i = 0; i < L.size() && L.size() > 3; ++i) {
+        const Vec2 a = L[(i + L.size() - 1) % L.size()], b = L[i], c = L[(i + 1) % L.size()];
+        if (norm(b - a) <= eps || detail::point_segment_distance(b, a, c) <= eps) {
+          L.erase(L.begin() + i);
+          changed = true;
+          --i;
+        }
+      }
+    }
+    return L;
+  };
   for (const auto& p : pwh) {
     Footprint fp;
     fp.component = component;
     std::vector<Vec2> outer;
     for (auto v = p.outer_boundary().vertices_begin(); v != p.outer_boundary().vertices_end(); ++v) outer.push_back(to_vec(*v));
-    fp.loops.push_back(outer);
+    fp.loops.push_back(clean(outer));
     fp.area = CGAL::to_double(p.outer_boundary().area());
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) {
       std::vector<Vec2> hole;
       for (auto v = h->vertices_begin(); v != h->vertices_end(); ++v) hole.push_back(to_vec(*v));
-      fp.loops.push_back(hole);
+      fp.loops.push_back(clean(hole));
       fp.area += CGAL::to_double(h->area());
     }
     // Faces whose triangles fall in this footprint, and their orders.
@@ -263,12 +291,40 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
   }
   out.interfaces = detail::find_axisymmetric_interfaces(out.profiles, out.chains, names, tol);
 
-  // Snap coinciding pieces, then check that no two components overlap by more than the tolerance.
-  snap_profiles(out.profiles, tol.contact_abs());
+  // Snap coinciding pieces (profiles, chains of incomplete profiles, footprints), then check
+  // that no two components overlap by more than the tolerance.
+  std::vector<Polyline> lines;
+  for (const auto& p : out.profiles) {
+    if (!p.loops.empty() && p.problem.empty()) {
+      for (std::size_t l = 0; l < p.loops.size(); ++l)
+        lines.push_back({p.loops[l], p.segment_faces[l], true, p.component, p.component, -1});
+    } else {
+      for (const auto& c : out.chains)
+        if (c.component == p.component && c.points.size() >= 2)
+          lines.push_back({c.points, std::vector<std::int32_t>(c.points.size() - 1, c.face), false, p.component,
+                           p.component, -1});
+    }
+  }
+  for (std::size_t f = 0; f < out.footprints.size(); ++f)
+    for (const auto& L : out.footprints[f].loops)
+      lines.push_back({L, std::vector<std::int32_t>(L.size(), -2), true, -1 - static_cast<std::int32_t>(f),
+                       out.footprints[f].component, static_cast<std::int32_t>(f)});
+  snap_polylines(lines, tol.contact_abs());
+  // Write the snapped loops back into the complete profiles.
+  for (auto& p : out.profiles) {
+    if (p.loops.empty() || !p.problem.empty()) continue;
+    std::size_t l = 0;
+    for (const auto& line : lines)
+      if (line.closed && line.footprint < 0 && line.component == p.component && l < p.loops.size()) {
+        p.loops[l] = line.pts;
+        p.segment_faces[l] = line.seg_face;
+        ++l;
+      }
+  }
   std::vector<PolygonSet> sets(out.profiles.size());
   std::vector<BBox> boxes(out.profiles.size());
   for (std::size_t p = 0; p < out.profiles.size(); ++p) {
-    if (out.profiles[p].loops.empty()) continue;
+    if (out.profiles[p].loops.empty() || !out.profiles[p].problem.empty()) continue;
     sets[p] = profile_polygon_set(out.profiles[p]);
     for (const auto& L : out.profiles[p].loops)
       for (const Vec2& v : L) boxes[p].extend({v.x, v.y, 0});
@@ -298,29 +354,21 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
       }
     }
 
-  // One exact arrangement of every profile segment and footprint boundary.
-  struct Label { std::int32_t component, face; Vec2 a, b; bool on_axis; bool footprint; };
+  // One exact arrangement of every profile segment, chain and footprint boundary.
+  struct Label { std::int32_t component, face; Vec2 a, b; bool on_axis; std::int32_t footprint; };
   std::vector<Label> labels;
   std::vector<Traits::Curve_2> curves;
-  for (const auto& p : out.profiles)
-    for (std::size_t l = 0; l < p.loops.size(); ++l) {
-      const auto& L = p.loops[l];
-      for (std::size_t i = 0; i < L.size(); ++i) {
-        const Vec2 a = L[i], b = L[(i + 1) % L.size()];
-        if (a == b) continue;
-        const std::int32_t face = p.segment_faces[l][i];
-        labels.push_back({p.component, face, a, b, face < 0, false});
-        curves.emplace_back(SegTraits::Curve_2(to_point(a), to_point(b)), static_cast<int>(labels.size() - 1));
-      }
+  for (const auto& line : lines) {
+    const auto& L = line.pts;
+    const std::size_t nseg = line.closed ? L.size() : L.size() - 1;
+    for (std::size_t i = 0; i < nseg; ++i) {
+      const Vec2 a = L[i], b = L[(i + 1) % L.size()];
+      if (a == b) continue;
+      const std::int32_t face = line.seg_face[i];
+      labels.push_back({line.component, face, a, b, line.footprint < 0 && face < 0, line.footprint});
+      curves.emplace_back(SegTraits::Curve_2(to_point(a), to_point(b)), static_cast<int>(labels.size() - 1));
     }
-  for (std::size_t f = 0; f < out.footprints.size(); ++f)
-    for (const auto& L : out.footprints[f].loops)
-      for (std::size_t i = 0; i < L.size(); ++i) {
-        const Vec2 a = L[i], b = L[(i + 1) % L.size()];
-        if (a == b) continue;
-        labels.push_back({out.footprints[f].component, -2 - static_cast<std::int32_t>(f), a, b, false, true});
-        curves.emplace_back(SegTraits::Curve_2(to_point(a), to_point(b)), static_cast<int>(labels.size() - 1));
-      }
+  }
   Arr arr;
   CGAL::insert(arr, curves.begin(), curves.end());
 
@@ -335,7 +383,7 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
     bool axis = true;
     for (auto it = e->curve().data().begin(); it != e->curve().data().end(); ++it) {
       const Label& L = labels[*it];
-      if (L.footprint) continue;
+      if (L.footprint >= 0) continue;
       me.labels.push_back({L.component, L.face});
       axis = axis && L.on_axis;
     }
@@ -347,7 +395,7 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
     if (f->is_unbounded()) continue;
     MeridianRegion region;
-    std::vector<std::int32_t> inside;
+    std::vector<std::int32_t> inside, in_footprint;
     auto visit = [&](Arr::Ccb_halfedge_const_circulator circ) {
       std::vector<std::int32_t> loop;
       auto h = circ;
@@ -356,13 +404,22 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
         const Vec2 s = to_vec(h->source()->point()), t = to_vec(h->target()->point());
         for (auto it = h->curve().data().begin(); it != h->curve().data().end(); ++it) {
           const Label& L = labels[*it];
-          if (!L.footprint && dot(t - s, L.b - L.a) > 0) inside.push_back(L.component);
+          if (dot(t - s, L.b - L.a) <= 0) continue;
+          if (L.footprint < 0) inside.push_back(L.component);
+          else in_footprint.push_back(L.footprint);
         }
       } while (++h != circ);
       return loop;
     };
     region.loops.push_back(visit(f->outer_ccb()));
     for (auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) region.loops.push_back(visit(*h));
+    std::sort(inside.begin(), inside.end());
+    inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
+    std::sort(in_footprint.begin(), in_footprint.end());
+    in_footprint.erase(std::unique(in_footprint.begin(), in_footprint.end()), in_footprint.end());
+    region.footprints = in_footprint;
+    if (inside.empty())
+      for (std::int32_t f : in_footprint) inside.push_back(out.footprints[f].component);
     std::sort(inside.begin(), inside.end());
     inside.erase(std::unique(inside.begin(), inside.end()), inside.end());
     region.component = inside.size() == 1 ? inside[0] : -1;

@@ -209,6 +209,22 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
     else if (covers_axis) pts.push_back({0.0, pts.back().y});
     for (Vec2& p : pts) if (p.x < tolerance.floor_abs()) p.x = std::max(0.0, p.x);
 
+    // Orient the chain with the material on its left: the face's outward normals, taken in
+    // the meridian plane, point to the right of the chain.
+    Vec2 outward{0, 0};
+    for (std::int32_t t : patch) {
+      const auto& tr = mesh.triangles[t];
+      const Vec3 c = (mesh.vertices[tr[0]] + mesh.vertices[tr[1]] + mesh.vertices[tr[2]]) * (1.0 / 3);
+      const Vec3 n = mesh.triangle_normal(t);
+      outward = outward + Vec2{dot(n, frame.e_r(c)), dot(n, frame.e_z())};
+    }
+    double side = 0;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Vec2 d = pts[i + 1] - pts[i];
+      side += dot(Vec2{d.y, -d.x}, outward);
+    }
+    if (side < 0) std::reverse(pts.begin(), pts.end());
+
     ProfileChain chain;
     chain.component = component;
     chain.face = face;

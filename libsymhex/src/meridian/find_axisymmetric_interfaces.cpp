@@ -17,13 +17,12 @@ struct Segment {
   std::int32_t component, face;
 };
 
-std::vector<Segment> profile_segments(const ComponentProfile& p) {
+std::vector<Segment> chain_segments(const std::vector<ProfileChain>& chains, std::int32_t component) {
   std::vector<Segment> s;
-  for (std::size_t l = 0; l < p.loops.size(); ++l) {
-    const auto& L = p.loops[l];
-    for (std::size_t i = 0; i < L.size(); ++i)
-      if (p.segment_faces[l][i] >= 0) s.push_back({L[i], L[(i + 1) % L.size()], p.component, p.segment_faces[l][i]});
-  }
+  for (const auto& c : chains)
+    if (c.component == component)
+      for (std::size_t i = 0; i + 1 < c.points.size(); ++i)
+        if (!(c.points[i] == c.points[i + 1])) s.push_back({c.points[i], c.points[i + 1], c.component, c.face});
   return s;
 }
 
@@ -43,10 +42,10 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
   }
   std::map<std::array<std::int32_t, 4>, AxisymmetricInterface> found;
   for (std::size_t i = 0; i < profiles.size(); ++i) {
-    const auto si = profile_segments(profiles[i]);
+    const auto si = chain_segments(chains, static_cast<std::int32_t>(i));
     if (si.empty()) continue;
     for (std::size_t j = i + 1; j < profiles.size(); ++j) {
-      const auto sj = profile_segments(profiles[j]);
+      const auto sj = chain_segments(chains, static_cast<std::int32_t>(j));
       if (sj.empty()) continue;
       // Grid over j's segments.
       double cell = tol * 4;

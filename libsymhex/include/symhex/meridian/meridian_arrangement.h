@@ -109,6 +109,7 @@ struct MeridianEdge {
 struct MeridianRegion {
   std::vector<std::vector<std::int32_t>> loops;  ///< vertex ids; outer loop CCW first, holes CW
   std::int32_t component = -1;                   ///< the component it lies in, -1 for void
+  std::vector<std::int32_t> footprints;          ///< footprints it lies in (indices into footprints)
   double area = 0;
 };
 
