@@ -14,8 +14,10 @@
 #include "symhex/core/error.h"
 
 #ifdef SYMHEX_WITH_TETGEN
-#include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <tetgen.h>
 #endif
@@ -78,52 +80,6 @@ const char* describe_tetgen_code(int code) {
   }
 }
 
-// TetGen prints its diagnostics (which facets intersect, ...) with printf even under Q.
-// They belong in the error message, not on our stdout: redirect fd 1 into a temporary
-// file for the duration of one call and keep the text.
-class StdoutCapture {
- public:
-  StdoutCapture() {
-    std::fflush(stdout);
-    std::FILE* f = std::tmpfile();
-    if (!f) return;
-    file_ = f;
-    saved_ = ::dup(STDOUT_FILENO);
-    if (saved_ < 0 || ::dup2(::fileno(file_), STDOUT_FILENO) < 0) {
-      if (saved_ >= 0) ::close(saved_);
-      saved_ = -1;
-    }
-  }
-  ~StdoutCapture() { restore(); if (file_) std::fclose(file_); }
-  StdoutCapture(const StdoutCapture&) = delete;
-  StdoutCapture& operator=(const StdoutCapture&) = delete;
-
-  /// Restores stdout and returns what was printed (at most `limit` bytes, the last ones).
-  std::string finish(std::size_t limit = 2000) {
-    restore();
-    if (!file_) return {};
-    std::fseek(file_, 0, SEEK_END);
-    long size = std::ftell(file_);
-    long start = std::max(0L, size - static_cast<long>(limit));
-    std::fseek(file_, start, SEEK_SET);
-    std::string text(static_cast<std::size_t>(size - start), '\0');
-    std::size_t got = std::fread(text.data(), 1, text.size(), file_);
-    text.resize(got);
-    return text;
-  }
-
- private:
-  void restore() {
-    if (saved_ < 0) return;
-    std::fflush(stdout);
-    ::dup2(saved_, STDOUT_FILENO);
-    ::close(saved_);
-    saved_ = -1;
-  }
-  std::FILE* file_ = nullptr;
-  int saved_ = -1;
-};
-
 // One line out of TetGen's chatter: the lines that say what is wrong, joined with "; ".
 std::string summarize_tetgen_output(const std::string& text) {
   std::string summary;
@@ -169,6 +125,147 @@ void fill_tetgen_input(const TriangleMesh& mesh, tetgenio& in) {
   }
 }
 
+// TetGen's output, copied out of the child process.
+struct TetgenOutput {
+  std::vector<double> points;  ///< x, y, z per point
+  std::vector<int> tets;       ///< four 0-based corners per tet
+  double seconds = 0;          ///< tetrahedralize() only
+};
+
+// Message header sent by the child through the pipe.
+struct ChildHeader {
+  int status = 0;  // 0 ok, 1 TetGen threw `code`, 2 out of memory, 3 not linear tets
+  int code = 0;
+  std::int64_t points = 0;
+  std::int64_t tets = 0;
+  double seconds = 0;
+};
+
+bool write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+std::string read_file_tail(std::FILE* f, std::size_t limit = 4000) {
+  if (!f) return {};
+  std::fflush(f);
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  const long start = std::max(0L, size - static_cast<long>(limit));
+  std::fseek(f, start, SEEK_SET);
+  std::string text(static_cast<std::size_t>(std::max(0L, size - start)), '\0');
+  text.resize(std::fread(text.data(), 1, text.size(), f));
+  return text;
+}
+
+// Runs tetrahedralize() in a forked child: TetGen 1.5.0 aborts on some internal assertions
+// (refineregion, "Assertion `0' failed"), which no catch can stop; in a child it becomes a
+// GeometryError. The child's stdout and stderr (TetGen's chatter) go to a temporary file
+// that is read only on failure, so nothing reaches our stdout.
+TetgenOutput run_tetgen_isolated(const TriangleMesh& mesh, tetgenbehavior& behavior,
+                                 const std::string& where, double size) {
+  std::FILE* log = std::tmpfile();
+  int fds[2];
+  if (!log || ::pipe(fds) != 0) {
+    if (log) std::fclose(log);
+    throw InternalError("cannot create a pipe or temporary file for TetGen");
+  }
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    std::fclose(log);
+    throw InternalError("cannot fork for TetGen: " + std::string(std::strerror(errno)));
+  }
+  if (pid == 0) {  // child: mesh, send, _exit (no destructors, no atexit of the parent)
+    ::close(fds[0]);
+    ::dup2(::fileno(log), STDOUT_FILENO);
+    ::dup2(::fileno(log), STDERR_FILENO);
+    ChildHeader h;
+    try {
+      tetgenio in, out;
+      fill_tetgen_input(mesh, in);
+      const auto t0 = std::chrono::steady_clock::now();
+      tetrahedralize(&behavior, &in, &out);
+      h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (out.numberofcorners != 4) {
+        h.status = 3;
+        h.code = out.numberofcorners;
+        write_all(fds[1], &h, sizeof h);
+      } else {
+        h.points = out.numberofpoints;
+        h.tets = out.numberoftetrahedra;
+        std::vector<int> tets(out.tetrahedronlist, out.tetrahedronlist + 4 * h.tets);
+        for (int& v : tets) v -= out.firstnumber;
+        write_all(fds[1], &h, sizeof h);
+        write_all(fds[1], out.pointlist, sizeof(double) * 3 * static_cast<std::size_t>(h.points));
+        write_all(fds[1], tets.data(), sizeof(int) * tets.size());
+      }
+    } catch (int code) {
+      h.status = 1;
+      h.code = code;
+      write_all(fds[1], &h, sizeof h);
+    } catch (const std::bad_alloc&) {
+      h.status = 2;
+      write_all(fds[1], &h, sizeof h);
+    }
+    std::fflush(stdout);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::vector<char> data;
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    data.insert(data.end(), buffer, buffer + n);
+  }
+  ::close(fds[0]);
+  int wstatus = 0;
+  while (::waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  const std::string said = summarize_tetgen_output(read_file_tail(log));
+  std::fclose(log);
+  const std::string detail = said.empty() ? "" : ": " + said;
+
+  if (WIFSIGNALED(wstatus))
+    throw GeometryError("TetGen crashed on " + where + " (signal " + std::to_string(WTERMSIG(wstatus)) + ", " +
+                        strsignal(WTERMSIG(wstatus)) + ")" + detail);
+  ChildHeader h;
+  if (data.size() < sizeof h)
+    throw GeometryError("TetGen stopped without a result on " + where + detail);
+  std::memcpy(&h, data.data(), sizeof h);
+  if (h.status == 1)
+    throw GeometryError("TetGen failed on " + where + ": " + describe_tetgen_code(h.code) + " (TetGen code " +
+                        std::to_string(h.code) + ")" + detail);
+  if (h.status == 2)
+    throw GeometryError("TetGen ran out of memory on " + where + " at size " + std::to_string(size));
+  if (h.status == 3)
+    throw InternalError("TetGen returned " + std::to_string(h.code) + "-node tets");
+  const std::size_t expect = sizeof h + sizeof(double) * 3 * static_cast<std::size_t>(h.points) +
+                             sizeof(int) * 4 * static_cast<std::size_t>(h.tets);
+  if (data.size() != expect)
+    throw InternalError("TetGen's result on " + where + " arrived truncated");
+  TetgenOutput out;
+  out.seconds = h.seconds;
+  out.points.resize(3 * static_cast<std::size_t>(h.points));
+  out.tets.resize(4 * static_cast<std::size_t>(h.tets));
+  std::memcpy(out.points.data(), data.data() + sizeof h, sizeof(double) * out.points.size());
+  std::memcpy(out.tets.data(), data.data() + sizeof h + sizeof(double) * out.points.size(),
+              sizeof(int) * out.tets.size());
+  return out;
+}
+
 }  // namespace
 #endif
 
@@ -196,8 +293,6 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
     if (component.mesh.triangles.empty() || component.mesh.vertices.size() < 4)
       throw InputError(where + " has no closed surface to mesh");
 
-    tetgenio in, out;
-    fill_tetgen_input(component.mesh, in);
     tetgenbehavior behavior;
     std::vector<char> switches(result.switches.begin(), result.switches.end());
     switches.push_back('\0');
@@ -205,39 +300,23 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
       throw InternalError("TetGen rejected the switches '" + result.switches + "'");
     behavior.maxvolume = max_volume;  // exact, whatever the printed digits
 
-    const auto t0 = std::chrono::steady_clock::now();
-    {
-      StdoutCapture capture;
-      try {
-        tetrahedralize(&behavior, &in, &out);
-      } catch (int code) {
-        std::string said = summarize_tetgen_output(capture.finish());
-        throw GeometryError("TetGen failed on " + where + ": " + describe_tetgen_code(code) +
-                            " (TetGen code " + std::to_string(code) + ")" +
-                            (said.empty() ? "" : ": " + said));
-      } catch (const std::bad_alloc&) {
-        throw GeometryError("TetGen ran out of memory on " + where + " at size " +
-                            std::to_string(result.size));
-      }
-    }
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (out.numberofcorners != 4)
-      throw InternalError("TetGen returned " + std::to_string(out.numberofcorners) + "-node tets");
+    const TetgenOutput out = run_tetgen_isolated(component.mesh, behavior, where, result.size);
 
     BaselineComponentResult cr;
     cr.name = component.name;
-    cr.seconds = seconds;
+    cr.seconds = out.seconds;
     cr.input_volume = component.mesh.volume();
-    cr.tetrahedra = static_cast<std::size_t>(out.numberoftetrahedra);
+    cr.tetrahedra = out.tets.size() / 4;
 
     // Nodes actually used (TetGen may keep unused input points), renumbered in order.
-    const std::size_t n_points = static_cast<std::size_t>(out.numberofpoints);
+    const std::size_t n_points = out.points.size() / 3;
     std::vector<std::uint32_t> local(n_points, UINT32_MAX);
     std::vector<std::uint32_t> used;
     used.reserve(n_points);
-    const int* tl = out.tetrahedronlist;
+    const int* tl = out.tets.data();
+    const int first_number = 0;
     for (std::size_t i = 0; i < 4 * cr.tetrahedra; ++i) {
-      const int v = tl[i] - out.firstnumber;
+      const int v = tl[i];
       if (v < 0 || static_cast<std::size_t>(v) >= n_points)
         throw InternalError("TetGen returned a tet corner out of range on " + where);
       if (local[v] == UINT32_MAX) {
@@ -247,7 +326,7 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
     }
     cr.nodes = used.size();
     auto point = [&](std::uint32_t v) {
-      return Vec3{out.pointlist[3 * v], out.pointlist[3 * v + 1], out.pointlist[3 * v + 2]};
+      return Vec3{out.points[3 * v], out.points[3 * v + 1], out.points[3 * v + 2]};
     };
 
     // Unique edges: six per tet, each as a sorted (lo, hi) pair of used-node indices.
@@ -266,7 +345,7 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
     }
     for (std::size_t t = 0; t < cr.tetrahedra; ++t) {
       std::uint32_t c[4];
-      for (int k = 0; k < 4; ++k) c[k] = local[tl[4 * t + k] - out.firstnumber];
+      for (int k = 0; k < 4; ++k) c[k] = local[tl[4 * t + k] - first_number];
       for (const auto& e : kTetEdges) {
         std::uint64_t a = c[e[0]], b = c[e[1]];
         if (a > b) std::swap(a, b);

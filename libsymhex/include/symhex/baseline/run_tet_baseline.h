@@ -6,6 +6,13 @@
 /// conformity between components. TetGen (AGPL-3.0) is linked only when the library is
 /// built with SYMHEX_WITH_TETGEN; no TetGen type appears in this header.
 ///
+/// Each component's tetrahedralize() runs in a forked child process (POSIX): TetGen 1.5.0
+/// aborts on some internal assertions, which then become a GeometryError instead of
+/// ending the caller; its printed chatter never reaches the caller's stdout or stderr.
+/// Note that TetGen keeps the input triangles (refining them), so skinny input facets
+/// (long revolve facets of 2°) force edges far shorter than H near them: compare at the
+/// measured mean edge length, not only at H.
+///
 /// TetGen switches, built by make_tetgen_switches():
 ///   p          the input is a piecewise linear complex (the component's closed triangle
 ///              mesh; its facets are kept, so the tet volume equals the mesh volume)

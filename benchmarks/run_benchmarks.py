@@ -1,0 +1,537 @@
+#!/usr/bin/python3
+"""symhex benchmark suite: hex counts against the peers, side by side in one invocation.
+
+For each model and each size H it runs, on the same input:
+  symhex      `symhex mesh --size H` (when the command exists; its columns stay empty otherwise)
+  tetgen      `symhex baseline --size H` (TetGen per component, pq1.414a<H^3/6sqrt2>Q)
+  tetgen@hex  `symhex baseline --size <the hex mesh's measured mean edge length>`
+  gmsh-tet    Gmsh -3 (surfaces re-meshed from the STL: ClassifySurfaces + CreateGeometry,
+              Mesh.MeshSizeMax = H), one Gmsh run per component, counts summed
+  gmsh-hex    the same with Mesh.SubdivisionAlgorithm = 2 (every tet split into 4 hexes)
+and prints a CSV (stdout, and OUT/results.csv), a Markdown table (OUT/results.md, also
+printed after the CSV) and, when matplotlib is installed for /usr/bin/python3, PNG plots
+of element count and time against size (OUT/elements_vs_size.png, OUT/seconds_vs_size.png).
+
+Times are wall-clock seconds of the whole command (reading to writing); peak memory is the
+command's maximum resident set (GNU /usr/bin/time %M), summed runs take the maximum.
+
+usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--build BUILD] [--out DIR]
+           [--model NAME|PATH ...] [--size-rel F ...] [--size H ...] [--tools LIST]
+           [--timeout S]
+  --build     the build folder (default: build next to this script's parent)
+  --model     a bundled example name (stack, hub_casing, ...), a shared-data folder name
+              (pump_topcover, ...), or a path to an .obj/.stl/.off; repeatable.
+              Default: every bundled example and every shared-data model.
+  --size-rel  H as a fraction of the model's bounding-box diagonal (default 0.025 = L/40,
+              symhex baseline's default); repeatable, for the plots against size
+  --size      an absolute H (model units), used for every model; repeatable
+  --tools     comma list out of symhex,tetgen,tetgen@hex,gmsh-tet,gmsh-hex (default: all)
+  --timeout   seconds per run before it is stopped and reported as 'timeout' (default 900)
+"""
+import argparse
+import csv
+import io
+import json
+import math
+import os
+import shutil
+import signal
+import struct
+import subprocess
+import tempfile
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared", "data"))
+TOOLS = ["symhex", "tetgen", "tetgen@hex", "gmsh-tet", "gmsh-hex"]
+COLUMNS = ["model", "tool", "size", "elements", "nodes", "mean_edge_length", "seconds",
+           "peak_memory_mb", "min_scaled_jacobian", "mean_scaled_jacobian", "status"]
+
+
+# ----------------------------------------------------------------------------- inputs
+
+def read_obj(path):
+    """Components of an OBJ: one per o/g group (as symhex reads it)."""
+    verts, comps, current = [], [], None
+    with open(path, errors="replace") as f:
+        for line in f:
+            parts = line.split()
+            if not parts:
+                continue
+            if parts[0] == "v":
+                verts.append([float(x) for x in parts[1:4]])
+            elif parts[0] in ("o", "g"):
+                current = {"name": " ".join(parts[1:]) or "unnamed", "faces": []}
+                comps.append(current)
+            elif parts[0] == "f":
+                if current is None:
+                    current = {"name": os.path.splitext(os.path.basename(path))[0], "faces": []}
+                    comps.append(current)
+                idx = []
+                for p in parts[1:]:
+                    i = int(p.split("/")[0])
+                    idx.append(i - 1 if i > 0 else len(verts) + i)
+                for k in range(1, len(idx) - 1):
+                    current["faces"].append((idx[0], idx[k], idx[k + 1]))
+    v = np.array(verts, dtype=float)
+    out = []
+    for c in comps:
+        if c["faces"]:
+            out.append((c["name"], v[np.array(c["faces"], dtype=np.int64)]))
+    return out
+
+
+def read_stl(path):
+    """Components of an STL: one per `solid` block (ASCII) or the whole file (binary)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    stem = os.path.splitext(os.path.basename(path))[0]
+    if len(data) >= 84:
+        n = struct.unpack_from("<I", data, 80)[0]
+        if 84 + 50 * n == len(data):
+            rec = np.frombuffer(data, dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]),
+                                count=n, offset=84)
+            return [(stem, rec["v"].astype(float))]
+    comps, tri, name = [], [], stem
+    for line in data.decode(errors="replace").splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "solid":
+            name, tri = (" ".join(parts[1:]) or stem), []
+        elif parts[0] == "vertex":
+            tri.append([float(x) for x in parts[1:4]])
+        elif parts[0] == "endsolid":
+            comps.append((name, np.array(tri, dtype=float).reshape(-1, 3, 3)))
+            tri = []
+    if tri:
+        comps.append((name, np.array(tri, dtype=float).reshape(-1, 3, 3)))
+    return comps
+
+
+def read_off(path):
+    with open(path) as f:
+        tokens = [t for line in f for t in line.split("#")[0].split()]
+    assert tokens[0].upper().endswith("OFF")
+    nv, nf = int(tokens[1]), int(tokens[2])
+    pos = 4
+    v = np.array(tokens[pos:pos + 3 * nv], dtype=float).reshape(nv, 3)
+    pos += 3 * nv
+    faces = []
+    for _ in range(nf):
+        k = int(tokens[pos])
+        idx = [int(x) for x in tokens[pos + 1:pos + 1 + k]]
+        pos += 1 + k
+        faces += [(idx[0], idx[j], idx[j + 1]) for j in range(1, k - 1)]
+    return [(os.path.splitext(os.path.basename(path))[0], v[np.array(faces)])]
+
+
+def read_components(paths):
+    comps = []
+    for p in paths:
+        ext = os.path.splitext(p)[1].lower()
+        comps += read_obj(p) if ext == ".obj" else read_off(p) if ext == ".off" else read_stl(p)
+    return comps
+
+
+def write_binary_stl(path, tris):
+    tris = np.asarray(tris, dtype=np.float32)
+    n = np.cross(tris[:, 1] - tris[:, 0], tris[:, 2] - tris[:, 0])
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    n = np.where(length > 0, n / np.maximum(length, 1e-30), 0).astype(np.float32)
+    rec = np.zeros(len(tris), dtype=np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))
+    rec["n"], rec["v"] = n, tris
+    with open(path, "wb") as f:
+        f.write(b"symhex benchmark".ljust(80, b" "))
+        f.write(struct.pack("<I", len(tris)))
+        f.write(rec.tobytes())
+
+
+def resolve_models(build, names):
+    """[(model name, [input paths])]."""
+    examples = os.path.join(build, "examples")
+    bundled = sorted(f[:-4] for f in os.listdir(examples) if f.endswith(".obj")) if os.path.isdir(examples) else []
+    shared = sorted(d for d in os.listdir(SHARED) if os.path.isdir(os.path.join(SHARED, d))) if os.path.isdir(SHARED) else []
+    if not names:
+        names = bundled + shared
+    models = []
+    for name in names:
+        if os.path.exists(name):
+            models.append((os.path.splitext(os.path.basename(name))[0], [os.path.abspath(name)]))
+        elif name in bundled:
+            models.append((name, [os.path.join(examples, name + ".obj")]))
+        elif name in shared:
+            folder = os.path.join(SHARED, name)
+            objs = sorted(f for f in os.listdir(folder) if f.endswith(".obj"))
+            stls = sorted(f for f in os.listdir(folder) if f.lower().endswith(".stl"))
+            files = objs[:1] if objs else stls  # an assembly's OBJ holds every solid once
+            models.append((name, [os.path.join(folder, f) for f in files]))
+        else:
+            sys.exit(f"run_benchmarks: unknown model '{name}' (bundled: {', '.join(bundled)}; "
+                     f"shared: {', '.join(shared)})")
+    return models
+
+
+# ----------------------------------------------------------------------------- running
+
+def run(cmd, timeout, cwd=None):
+    """(returncode or 'timeout', wall seconds, peak RSS MB, stdout, stderr) of one command."""
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            stdin=subprocess.DEVNULL, start_new_session=True)
+    try:
+        out, err = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, err = proc.communicate()
+        return "timeout", time.perf_counter() - t0, None, out.decode(errors="replace"), err.decode(errors="replace")
+    seconds = time.perf_counter() - t0
+    return proc.returncode, seconds, None, out.decode(errors="replace"), err.decode(errors="replace")
+
+
+def run_measured(cmd, timeout, cwd=None):
+    """Like run() plus the command's peak resident memory in MB.
+
+    Measured by /usr/bin/time (GNU time, %M) when it exists: a child forked from this
+    Python process would report Python's own resident set as its peak (Linux carries
+    the pre-exec high-water mark over exec); without /usr/bin/time the column stays empty."""
+    mem_file = None
+    if os.path.exists("/usr/bin/time"):
+        fd, mem_file = tempfile.mkstemp(prefix="symhex_bench_mem_")
+        os.close(fd)
+        cmd = ["/usr/bin/time", "-q", "-f", "%M", "-o", mem_file] + list(cmd)
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            stdin=subprocess.DEVNULL, start_new_session=True)
+    status = None
+    try:
+        out, err = proc.communicate(timeout=timeout)
+        status = proc.returncode
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, err = proc.communicate()
+        status = "timeout"
+    seconds = time.perf_counter() - t0
+    mem = None
+    if mem_file:
+        try:
+            with open(mem_file) as f:
+                values = [l.strip() for l in f if l.strip().isdigit()]
+            mem = int(values[-1]) / 1024.0 if values else None
+        except OSError:
+            pass
+        os.remove(mem_file)
+        if isinstance(status, int) and status != 0:
+            # GNU time reports a signal as "Command terminated by signal N" and exits 128+N.
+            text = err.decode(errors="replace")
+            err = "\n".join(l for l in text.splitlines() if not l.startswith("Command ")).encode()
+    return status, seconds, mem, out.decode(errors="replace"), err.decode(errors="replace")
+
+
+def last_line(text):
+    lines = [l.strip() for l in text.splitlines() if l.strip()]
+    return lines[-1][:200] if lines else ""
+
+
+# ----------------------------------------------------------------------------- measuring meshes
+
+# Corner i of a hex (VTK/Gmsh order) and its three edge neighbours, right-handed.
+HEX_CORNERS = np.array([[0, 1, 3, 4], [1, 2, 0, 5], [2, 3, 1, 6], [3, 0, 2, 7],
+                        [4, 7, 5, 0], [5, 4, 6, 1], [6, 5, 7, 2], [7, 6, 4, 3]])
+TET_EDGES = np.array([[0, 1], [0, 2], [0, 3], [1, 2], [1, 3], [2, 3]])
+HEX_EDGES = np.array([[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7, 4],
+                      [0, 4], [1, 5], [2, 6], [3, 7]])
+
+
+def mesh_figures(points, cells, edges_local):
+    """(elements, used nodes, unique edge count, sum of unique edge lengths)."""
+    used = np.unique(cells)
+    e = cells[:, edges_local].reshape(-1, 2)
+    e = np.sort(e, axis=1)
+    e = np.unique(e, axis=0)
+    lengths = np.linalg.norm(points[e[:, 0]] - points[e[:, 1]], axis=1)
+    return len(cells), len(used), len(e), float(lengths.sum())
+
+
+def hex_scaled_jacobians(points, hexes):
+    """Per hex: the minimum over its 8 corners of the normalised corner Jacobian."""
+    p = points[hexes]  # (n, 8, 3)
+    c = p[:, HEX_CORNERS]  # (n, 8, 4, 3)
+    e1, e2, e3 = c[:, :, 1] - c[:, :, 0], c[:, :, 2] - c[:, :, 0], c[:, :, 3] - c[:, :, 0]
+    det = np.einsum("nkj,nkj->nk", np.cross(e1, e2), e3)
+    norms = np.linalg.norm(e1, axis=2) * np.linalg.norm(e2, axis=2) * np.linalg.norm(e3, axis=2)
+    sj = np.where(norms > 0, det / np.maximum(norms, 1e-300), -1.0)
+    return sj.min(axis=1)
+
+
+def measure_msh(path, kind):
+    import contextlib
+    import meshio
+    with contextlib.redirect_stdout(io.StringIO()):  # meshio prints warnings on stdout
+        m = meshio.read(path)
+    blocks = [b.data for b in m.cells if b.type == kind]
+    if not blocks:
+        return None
+    cells = np.concatenate(blocks)
+    figures = mesh_figures(m.points, cells, TET_EDGES if kind == "tetra" else HEX_EDGES)
+    sj = hex_scaled_jacobians(m.points, cells) if kind == "hexahedron" else None
+    return figures, sj
+
+
+GEO = """// written by benchmarks/run_benchmarks.py
+Merge "{stl}";
+ClassifySurfaces{{40 * Pi / 180, 1, 1, Pi}};
+CreateGeometry;
+Surface Loop(1) = Surface{{:}};
+Volume(1) = {{1}};
+Mesh.MeshSizeFromPoints = 0;  // the STL points' own sizes would override H
+Mesh.MeshSizeMax = {size!r};
+Mesh.SubdivisionAlgorithm = {subdivision};
+"""
+
+
+def run_gmsh(comp_stls, size, hexes, work, timeout):
+    """Sums over one Gmsh run per component."""
+    kind = "hexahedron" if hexes else "tetra"
+    total = dict(elements=0, nodes=0, edges=0, length=0.0, seconds=0.0, mem=0.0, sj=[])
+    for i, stl in enumerate(comp_stls):
+        geo = os.path.join(work, f"c{i}_{'hex' if hexes else 'tet'}.geo")
+        msh = geo[:-4] + ".msh"
+        with open(geo, "w") as f:
+            f.write(GEO.format(stl=os.path.basename(stl), size=float(size), subdivision=2 if hexes else 0))
+        status, seconds, mem, out, err = run_measured(
+            ["gmsh", os.path.basename(geo), "-3", "-format", "msh4", "-o", os.path.basename(msh), "-v", "2"],
+            timeout, cwd=work)
+        total["seconds"] += seconds
+        total["mem"] = max(total["mem"], mem or 0.0)
+        if status != 0 or not os.path.exists(msh):
+            return None, f"gmsh {status} on component {i}: {last_line(err + out)}"
+        got = measure_msh(msh, kind)
+        if got is None:
+            return None, f"gmsh wrote no {kind} for component {i}: {last_line(err + out)}"
+        (elements, nodes, edges, length), sj = got
+        total["elements"] += elements
+        total["nodes"] += nodes
+        total["edges"] += edges
+        total["length"] += length
+        if sj is not None:
+            total["sj"].append(sj)
+        os.remove(msh)
+    row = dict(elements=total["elements"], nodes=total["nodes"],
+               mean_edge_length=total["length"] / max(total["edges"], 1),
+               seconds=total["seconds"], peak_memory_mb=total["mem"], status="ok")
+    if total["sj"]:
+        sj = np.concatenate(total["sj"])
+        row["min_scaled_jacobian"], row["mean_scaled_jacobian"] = float(sj.min()), float(sj.mean())
+    return row, ""
+
+
+def run_symhex_json(symhex, args, out_dir, timeout):
+    shutil.rmtree(out_dir, ignore_errors=True)
+    status, seconds, mem, out, err = run_measured([symhex] + args + ["--out", out_dir, "--quiet"], timeout)
+    report_path = os.path.join(out_dir, "report.json")
+    if status != 0 or not os.path.exists(report_path):
+        return None, seconds, mem, f"exit {status}: {last_line(err)}"
+    with open(report_path) as f:
+        return json.load(f), seconds, mem, ""
+
+
+def has_command(symhex, name):
+    status, _, _, out, err = run([symhex, "help"], 60)
+    return any(line.split()[1:2] == [name] for line in out.splitlines() if line.strip().startswith("symhex "))
+
+
+# ----------------------------------------------------------------------------- output
+
+def fmt(v, digits=4):
+    if v is None or v == "":
+        return ""
+    if isinstance(v, float):
+        return f"{v:.{digits}g}"
+    return str(v)
+
+
+def short(text, limit=90):
+    text = str(text).replace("|", "/")
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def markdown(rows):
+    head = ["model", "tool", "size H", "elements", "nodes", "mean edge", "seconds", "peak MB", "min SJ", "mean SJ", "status"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        cells = [r["model"], r["tool"], fmt(r.get("size")),
+                 f"{r['elements']:,}" if isinstance(r.get("elements"), int) else "",
+                 f"{r['nodes']:,}" if isinstance(r.get("nodes"), int) else "",
+                 fmt(r.get("mean_edge_length")), fmt(r.get("seconds"), 3), fmt(r.get("peak_memory_mb"), 3),
+                 fmt(r.get("min_scaled_jacobian"), 3), fmt(r.get("mean_scaled_jacobian"), 3), short(r.get("status", ""))]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows, out_dir):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("run_benchmarks: matplotlib is not installed under /usr/bin/python3: no PNG plots "
+              "(apt-get install python3-matplotlib)", file=sys.stderr)
+        return []
+    files = []
+    for key, label, name in (("elements", "elements", "elements_vs_size.png"),
+                             ("seconds", "seconds", "seconds_vs_size.png")):
+        fig, ax = plt.subplots(figsize=(7, 5))
+        series = {}
+        for r in rows:
+            if isinstance(r.get(key), (int, float)) and r.get("status") == "ok" and r.get("size"):
+                series.setdefault((r["model"], r["tool"]), []).append((r["size"], r[key]))
+        for (model, tool), pts in sorted(series.items()):
+            pts.sort()
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=f"{model} / {tool}")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("size H (model units)")
+        ax.set_ylabel(label)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        path = os.path.join(out_dir, name)
+        fig.savefig(path, dpi=120)
+        plt.close(fig)
+        files.append(path)
+    return files
+
+
+# ----------------------------------------------------------------------------- main
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--out", default=None)
+    ap.add_argument("--model", action="append", default=[])
+    ap.add_argument("--size-rel", type=float, action="append", default=[])
+    ap.add_argument("--size", type=float, action="append", default=[])
+    ap.add_argument("--tools", default=",".join(TOOLS))
+    ap.add_argument("--timeout", type=float, default=900)
+    a = ap.parse_args()
+    tools = [t for t in a.tools.split(",") if t]
+    for t in tools:
+        if t not in TOOLS:
+            sys.exit(f"run_benchmarks: unknown tool '{t}' (known: {', '.join(TOOLS)})")
+    for s in a.size + a.size_rel:
+        if not (s > 0 and math.isfinite(s)):
+            sys.exit(f"run_benchmarks: size {s} is not a positive number")
+    build = os.path.abspath(a.build)
+    symhex = os.path.join(build, "bin", "symhex")
+    if not os.path.exists(symhex):
+        sys.exit(f"run_benchmarks: {symhex} not found (build the project first, or pass --build)")
+    out_dir = os.path.abspath(a.out or os.path.join(build, "benchmarks"))
+    os.makedirs(out_dir, exist_ok=True)
+    have_mesh = has_command(symhex, "mesh")
+    have_gmsh = shutil.which("gmsh") is not None
+    if not have_mesh:
+        print("run_benchmarks: `symhex mesh` is not available in this build: symhex and tetgen@hex columns "
+              "stay empty", file=sys.stderr)
+    if not have_gmsh:
+        print("run_benchmarks: gmsh not found on PATH: gmsh rows stay empty", file=sys.stderr)
+
+    rows = []
+    writer = csv.DictWriter(sys.stdout, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    sys.stdout.flush()
+
+    def emit(row):
+        rows.append(row)
+        writer.writerow({k: fmt(row.get(k), 6) if isinstance(row.get(k), float) else row.get(k, "") for k in COLUMNS})
+        sys.stdout.flush()
+
+    for model, inputs in resolve_models(build, a.model):
+        comps = read_components(inputs)
+        pts = np.concatenate([c[1].reshape(-1, 3) for c in comps])
+        diagonal = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+        sizes = list(a.size) + [r * diagonal for r in (a.size_rel or ([] if a.size else [0.025]))]
+        work = os.path.join(out_dir, "work", model)
+        os.makedirs(work, exist_ok=True)
+        comp_stls = []
+        for i, (name, tris) in enumerate(comps):
+            path = os.path.join(work, f"c{i}.stl")
+            write_binary_stl(path, tris)
+            comp_stls.append(path)
+        for size in sizes:
+            tag = f"{size:.6g}"
+            hex_mel = None
+            if "symhex" in tools or "tetgen@hex" in tools:
+                row = dict(model=model, tool="symhex", size=size, status="")
+                if have_mesh:
+                    rep, seconds, mem, why = run_symhex_json(symhex, ["mesh"] + inputs + ["--size", repr(size)],
+                                                             os.path.join(work, f"mesh_{tag}"), a.timeout)
+                    if rep is not None and "mesh" in rep:
+                        m = rep["mesh"]
+                        hex_mel = m.get("mean_edge_length")
+                        row.update(elements=m.get("hexahedra"), nodes=m.get("nodes"), mean_edge_length=hex_mel,
+                                   seconds=seconds, peak_memory_mb=mem,
+                                   min_scaled_jacobian=m.get("min_scaled_jacobian"),
+                                   mean_scaled_jacobian=(rep.get("check") or {}).get("mean_scaled_jacobian"),
+                                   status="ok")
+                    else:
+                        row["status"] = why or "no mesh in report"
+                else:
+                    row["status"] = "symhex mesh not available"
+                if "symhex" in tools:
+                    emit(row)
+            baseline_sizes = []
+            if "tetgen" in tools:
+                baseline_sizes.append(("tetgen", size))
+            if "tetgen@hex" in tools:
+                baseline_sizes.append(("tetgen@hex", hex_mel))
+            for tool, s in baseline_sizes:
+                row = dict(model=model, tool=tool, size=s, status="")
+                if s is None:
+                    row["status"] = "no hex mean edge length"
+                else:
+                    rep, seconds, mem, why = run_symhex_json(symhex, ["baseline"] + inputs + ["--size", repr(s)],
+                                                             os.path.join(work, f"{tool.replace('@', '_')}_{tag}"),
+                                                             a.timeout)
+                    if rep is not None:
+                        b = rep["baseline"]
+                        row.update(elements=b["tetrahedra"], nodes=b["nodes"], mean_edge_length=b["mean_edge_length"],
+                                   seconds=seconds, peak_memory_mb=mem, status="ok")
+                    else:
+                        row["status"] = why
+                emit(row)
+            for tool, hexes in (("gmsh-tet", False), ("gmsh-hex", True)):
+                if tool not in tools:
+                    continue
+                row = dict(model=model, tool=tool, size=size, status="")
+                if not have_gmsh:
+                    row["status"] = "gmsh not installed"
+                else:
+                    got, why = run_gmsh(comp_stls, size, hexes, work, a.timeout)
+                    if got is None:
+                        row["status"] = why
+                    else:
+                        row.update(got)
+                emit(row)
+
+    with open(os.path.join(out_dir, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in COLUMNS})
+    md = markdown(rows)
+    with open(os.path.join(out_dir, "results.md"), "w") as f:
+        f.write(md)
+    print()
+    print(md, end="")
+    plots = plot(rows, out_dir)
+    print(f"run_benchmarks: wrote {os.path.join(out_dir, 'results.csv')}, results.md"
+          + (", " + ", ".join(os.path.basename(p) for p in plots) if plots else ""), file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
