@@ -174,7 +174,7 @@ TEST_CASE("validate_assembly names component and element; repair fixes orientati
 
   Assembly b = read_assembly({d + "inside_out.off"});
   r = validate_assembly(b, repair);
-  CHECK(r.components[0].repairs == std::vector<std::string>{"reversed 4 triangles of inside-out shells"});
+  CHECK(r.components[0].repairs == std::vector<std::string>{"reversed all 4 triangles (the part was inside-out)"});
   CHECK(b.components[0].mesh.volume() == Approx(1.0 / 6.0));
 
   Assembly c = read_assembly({d + "near_duplicate.obj"});
@@ -200,5 +200,46 @@ TEST_CASE("validate_assembly finds exactly collinear triangles and repair remove
   Assembly a;
   a.components = read_obj(text, "sliver.obj", "sliver");
   // Edge (1,2) of the cube now meets the sliver and the side face: still closed as indices go?
-  CHECK_THROWS_WITH(validate_assembly(a), Catch::Contains("is degenerate: zero area, its vertices are collinear"));
+  CHECK_THROWS_WITH(validate_assembly(a), "sliver.obj:13: component 'sliver': triangle 3 is degenerate: zero area, "
+                                          "its vertices are collinear");
+  ValidateOptions repair;
+  repair.repair = true;
+  const ValidateResult r = validate_assembly(a, repair);
+  REQUIRE(r.components[0].repairs.size() == 1);
+  CHECK_THAT(r.components[0].repairs[0], Catch::StartsWith("removed 1 zero-area triangle"));
+  CHECK(a.components[0].mesh.volume() == Approx(1.0));
+}
+
+TEST_CASE("validate_assembly: two nested shells (a cavity) are valid; repair orients both", "[io]") {
+  // Outer cube [0,3]^3 outward, inner cube [1,2]^3 inward (a hollow box).
+  auto cube = [](double lo, double hi, bool outward) {
+    std::string s;
+    for (int i = 0; i < 8; ++i)
+      s += "v " + std::to_string(i & 1 ? hi : lo) + " " + std::to_string(i & 2 ? hi : lo) + " " +
+           std::to_string(i & 4 ? hi : lo) + "\n";
+    return s;
+  };
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {1, 3, 7, 5}, {3, 2, 6, 7}, {2, 0, 4, 6}};
+  auto faces = [&](int base, bool outward) {
+    std::string s;
+    for (const auto& q : quads) {
+      s += "f";
+      for (int k = 0; k < 4; ++k) s += " " + std::to_string(base + 1 + q[outward ? k : 3 - k]);
+      s += "\n";
+    }
+    return s;
+  };
+  Assembly good;
+  good.components = read_obj(cube(0, 3, true) + cube(1, 2, false) + faces(0, true) + faces(8, false), "box.obj", "box");
+  CHECK(good.components[0].mesh.volume() == Approx(26.0));
+  CHECK_NOTHROW(validate_assembly(good));
+  // Both shells reversed: repair must reverse both, not only flip the sign of the total.
+  Assembly bad;
+  bad.components = read_obj(cube(0, 3, true) + cube(1, 2, false) + faces(0, false) + faces(8, true), "box.obj", "box");
+  CHECK_THROWS_WITH(validate_assembly(bad), Catch::Contains("inside-out"));
+  ValidateOptions repair;
+  repair.repair = true;
+  const ValidateResult r = validate_assembly(bad, repair);
+  CHECK(r.components[0].repairs == std::vector<std::string>{"reversed 24 triangles of inside-out shells"});
+  CHECK(bad.components[0].mesh.volume() == Approx(26.0));
 }

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstring>
 #include <numeric>
-#include <unordered_map>
 #include <vector>
 
 namespace symhex::detail {
@@ -91,37 +90,57 @@ std::size_t weld_near_vertices(TriangleMesh& mesh, double d) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  struct Key {
-    std::int64_t i, j, k;
-    bool operator==(const Key& o) const { return i == o.i && j == o.j && k == o.k; }
+  auto unite = [&](std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the lowest index is the root
   };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const {
-      return static_cast<std::size_t>(k.i * 73856093ll ^ k.j * 19349663ll ^ k.k * 83492791ll);
-    }
+  // Cells of size 4d: a d-ball reaches a neighbouring cell only from within d of a cell face,
+  // so most vertices look in their own cell only. Cells are keyed by a hash; a collision
+  // merely adds candidates (distances are always checked).
+  const double cell = 4 * d;
+  auto cell_of = [&](const Vec3& p, int axis) { return static_cast<std::int64_t>(std::floor(p[axis] / cell)); };
+  auto key_of = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    std::uint64_t h = static_cast<std::uint64_t>(i) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::uint64_t>(j) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+    h ^= static_cast<std::uint64_t>(k) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+    return h ^ (h >> 31);
   };
-  auto cell = [&](const Vec3& p) {
-    return Key{static_cast<std::int64_t>(std::floor(p.x / d)), static_cast<std::int64_t>(std::floor(p.y / d)),
-               static_cast<std::int64_t>(std::floor(p.z / d))};
-  };
-  std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> grid;
-  grid.reserve(n);
-  for (std::uint32_t i = 0; i < n; ++i) grid[cell(mesh.vertices[i])].push_back(i);
-  const double d2 = d * d;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> sorted(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const Vec3& p = mesh.vertices[i];
-    const Key c = cell(p);
-    for (int a = -1; a <= 1; ++a)
-      for (int b = -1; b <= 1; ++b)
-        for (int e = -1; e <= 1; ++e) {
-          auto it = grid.find(Key{c.i + a, c.j + b, c.k + e});
-          if (it == grid.end()) continue;
-          for (std::uint32_t j : it->second) {
-            if (j <= i || squared_norm(mesh.vertices[j] - p) > d2) continue;
-            std::uint32_t ri = find(i), rj = find(j);
-            if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
-          }
-        }
+    sorted[i] = {key_of(cell_of(p, 0), cell_of(p, 1), cell_of(p, 2)), i};
+  }
+  std::sort(sorted.begin(), sorted.end());
+  const double d2 = d * d;
+  auto visit_cell = [&](std::uint32_t i, std::uint64_t key) {
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(key, std::uint32_t(0)));
+    for (; it != sorted.end() && it->first == key; ++it)
+      if (it->second != i && squared_norm(mesh.vertices[it->second] - mesh.vertices[i]) <= d2) unite(i, it->second);
+  };
+  for (std::size_t s = 0; s < n;) {
+    std::size_t e = s + 1;
+    while (e < n && sorted[e].first == sorted[s].first) ++e;
+    for (std::size_t x = s; x < e; ++x)
+      for (std::size_t y = x + 1; y < e; ++y)
+        if (squared_norm(mesh.vertices[sorted[x].second] - mesh.vertices[sorted[y].second]) <= d2)
+          unite(sorted[x].second, sorted[y].second);
+    for (std::size_t x = s; x < e; ++x) {
+      const std::uint32_t i = sorted[x].second;
+      const Vec3& p = mesh.vertices[i];
+      std::int64_t c[3];
+      int lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        c[a] = cell_of(p, a);
+        const double f = p[a] - static_cast<double>(c[a]) * cell;
+        lo[a] = f < d ? -1 : 0;
+        hi[a] = f > cell - d ? 1 : 0;
+      }
+      for (int a = lo[0]; a <= hi[0]; ++a)
+        for (int b = lo[1]; b <= hi[1]; ++b)
+          for (int k = lo[2]; k <= hi[2]; ++k)
+            if (a || b || k) visit_cell(i, key_of(c[0] + a, c[1] + b, c[2] + k));
+    }
+    s = e;
   }
   std::vector<std::uint32_t> rep(n);
   std::size_t merged = 0;

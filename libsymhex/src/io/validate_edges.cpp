@@ -5,21 +5,38 @@
 namespace symhex::detail {
 
 std::vector<EdgeUse> collect_edge_uses(const TriangleMesh& mesh) {
-  std::vector<EdgeUse> e;
-  e.reserve(3 * mesh.triangles.size());
+  // Counting sort by the smaller vertex, then a tiny insertion sort per vertex: linear time
+  // (a general sort of 3n records was the bottleneck of validation).
+  const std::size_t nv = mesh.vertices.size();
+  std::vector<std::uint32_t> start(nv + 2, 0);
+  for (const auto& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t u = tri[k], v = tri[(k + 1) % 3];
+      if (u != v) ++start[std::min(u, v) + 2];
+    }
+  for (std::size_t i = 2; i < start.size(); ++i) start[i] += start[i - 1];
+  std::vector<EdgeUse> e(start.back());
   for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t u = tri[k], v = tri[(k + 1) % 3];
       if (u == v) continue;
-      e.push_back(u < v ? EdgeUse{u, v, t, true} : EdgeUse{v, u, t, false});
+      e[start[std::min(u, v) + 1]++] = u < v ? EdgeUse{u, v, t, true} : EdgeUse{v, u, t, false};
     }
   }
-  std::sort(e.begin(), e.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    if (x.a != y.a) return x.a < y.a;
-    if (x.b != y.b) return x.b < y.b;
-    return x.tri < y.tri;
-  });
+  // start[a + 1] is now the end of vertex a's run, start[a] its beginning.
+  for (std::size_t a = 0; a < nv; ++a) {
+    const std::size_t b = start[a], end = start[a + 1];
+    for (std::size_t i = b + 1; i < end; ++i) {
+      const EdgeUse x = e[i];
+      std::size_t j = i;
+      while (j > b && (e[j - 1].b > x.b || (e[j - 1].b == x.b && e[j - 1].tri > x.tri))) {
+        e[j] = e[j - 1];
+        --j;
+      }
+      e[j] = x;
+    }
+  }
   return e;
 }
 

@@ -43,7 +43,8 @@ void flip(std::array<std::uint32_t, 3>& t) { std::swap(t[1], t[2]); }
 
 // Flips the smaller part of every patch of triangles connected through 2-triangle edges so
 // that each pair agrees; returns the number of triangles flipped.
-std::size_t orient_patches(TriangleMesh& m) {
+std::size_t orient_patches(TriangleMesh& m, std::size_t& patches) {
+  patches = 0;
   const std::size_t n = m.triangles.size();
   const std::vector<EdgeUse> e = collect_edge_uses(m);
   std::vector<std::uint32_t> start(n + 1, 0);
@@ -70,6 +71,7 @@ std::size_t orient_patches(TriangleMesh& m) {
   std::size_t flipped = 0;
   for (std::uint32_t s = 0; s < n; ++s) {
     if (state[s] != -1) continue;
+    ++patches;
     patch.clear();
     queue.assign(1, s);
     state[s] = 0;
@@ -171,7 +173,8 @@ std::vector<std::string> repair_component(Component& c, const Tolerance& toleran
     }
   }
 
-  if (std::size_t flipped = orient_patches(m))
+  std::size_t patches = 0;
+  if (std::size_t flipped = orient_patches(m, patches))
     out.push_back("re-oriented " + plural(flipped, "triangle") + " to agree with their neighbours");
 
   const EdgeReport e = analyze_edges(m);
@@ -200,7 +203,9 @@ std::vector<std::string> repair_component(Component& c, const Tolerance& toleran
                       std::to_string(before - after) + " faces fewer after edge collapses)");
         to_surface_mesh(m, sm);
       }
-      // Inside-out shells, nested shells (cavities) taken into account.
+      // Inside-out shells, nested shells (cavities) taken into account; one shell needs
+      // only the sign of its volume (below).
+      if (patches > 1) {
       const TriangleMesh before = m;
       PMP::orient_to_bound_a_volume(sm);
       TriangleMesh after = from_surface_mesh(sm);
@@ -214,6 +219,7 @@ std::vector<std::string> repair_component(Component& c, const Tolerance& toleran
         }
       }
       return out;
+      }
     }
   }
   if (m.volume() < 0) {
