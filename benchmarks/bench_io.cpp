@@ -1,4 +1,5 @@
-// Reading and validating large meshes: CSV rows `stage,triangles,seconds` on stdout.
+// Reading and validating large meshes: CSV rows `stage,triangles,seconds,cpu_seconds` on stdout
+// (wall clock, and process CPU time: the two differ on a loaded machine or with TBB threads).
 // A torus revolved from a k-gon profile with s segments (2·k·s triangles) is written as
 // binary STL, ASCII STL and OBJ into a temporary folder, then read and validated.
 //   usage: bench_io [TRIANGLES...]   (default 100000 1000000)
@@ -6,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <unistd.h>
 #include <string>
@@ -20,8 +22,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+struct Clock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  std::clock_t cpu = std::clock();
+};
+// "seconds,cpu_seconds" since t0.
+std::string seconds_since(const Clock& t0) {
+  const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0.wall).count();
+  const double c = static_cast<double>(std::clock() - t0.cpu) / CLOCKS_PER_SEC;
+  char b[64];
+  std::snprintf(b, sizeof b, "%.4f,%.4f", w, c);
+  return b;
 }
 
 void write_binary_stl(const std::string& path, const TriangleMesh& m) {
@@ -72,7 +83,7 @@ int main(int argc, char** argv) {
   if (sizes.empty()) sizes = {100000, 1000000};
   const fs::path dir = fs::temp_directory_path() / ("symhex_bench_io_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  std::printf("stage,triangles,seconds\n");
+  std::printf("stage,triangles,seconds,cpu_seconds\n");
   for (long target : sizes) {
     // 2·k·s ≈ target with s = 2k.
     const int k = std::max(3, static_cast<int>(std::lround(std::sqrt(target / 4.0))));
@@ -91,27 +102,27 @@ int main(int argc, char** argv) {
     write_obj(obj, torus);
     for (const auto& [stage, path] : {std::pair<std::string, std::string>{"read_stl_binary", bin},
                                       {"read_stl_ascii", asc}, {"read_obj", obj}}) {
-      auto t0 = std::chrono::steady_clock::now();
+      Clock t0;
       Assembly a = read_assembly({path});
-      std::printf("%s,%zu,%.4f\n", stage.c_str(), a.triangle_count(), seconds_since(t0));
+      std::printf("%s,%zu,%s\n", stage.c_str(), a.triangle_count(), seconds_since(t0).c_str());
       std::fflush(stdout);
       if (stage == "read_stl_binary") {
         ValidateOptions fast;
         fast.check_self_intersection = false;
-        t0 = std::chrono::steady_clock::now();
+        t0 = Clock();
         validate_assembly(a, fast);
-        std::printf("validate_topology,%zu,%.4f\n", n, seconds_since(t0));
+        std::printf("validate_topology,%zu,%s\n", n, seconds_since(t0).c_str());
         std::fflush(stdout);
-        t0 = std::chrono::steady_clock::now();
+        t0 = Clock();
         validate_assembly(a);
-        std::printf("validate_with_self_intersection,%zu,%.4f\n", n, seconds_since(t0));
+        std::printf("validate_with_self_intersection,%zu,%s\n", n, seconds_since(t0).c_str());
         std::fflush(stdout);
         ValidateOptions repair;
         repair.repair = true;
         repair.check_self_intersection = false;
-        t0 = std::chrono::steady_clock::now();
+        t0 = Clock();
         validate_assembly(a, repair);
-        std::printf("repair_and_validate_topology,%zu,%.4f\n", n, seconds_since(t0));
+        std::printf("repair_and_validate_topology,%zu,%s\n", n, seconds_since(t0).c_str());
         std::fflush(stdout);
       }
     }
