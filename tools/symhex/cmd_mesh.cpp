@@ -54,7 +54,7 @@ void require_axisymmetric(const Assembly& assembly, const ClassifyResult& cls) {
 int run_mesh(const std::vector<std::string>& argv) {
   ArgSpec spec;
   spec.with_value = {"out", "axis", "intent", "size", "format", "angle-divisions", "threads"};
-  spec.flags = {"quiet", "require-complete"};
+  spec.flags = {"quiet", "require-complete", "no-check"};
   spec.min_positional = 1;
   add_input_options(spec);
   const Args args = parse_args(argv, spec, "mesh");
@@ -83,7 +83,10 @@ int run_mesh(const std::vector<std::string>& argv) {
   const AxisymmetricMeshResult r = timings.measure("quadmesh+revolve", [&] {
     return mesh_axisymmetric_assembly(input.assembly, cls.axis, m, options, report_progress);
   });
-  const CheckAgainstResult chk = timings.measure("check", [&] { return check_hex_mesh_against(r.mesh, input.assembly, {}); });
+  // The independent check (DESIGN.md §3 step 9) runs on every mesh unless --no-check (benchmarks).
+  const bool run_check = !args.flags.count("no-check");
+  CheckAgainstResult chk;
+  if (run_check) chk = timings.measure("check", [&] { return check_hex_mesh_against(r.mesh, input.assembly, {}); });
   std::vector<std::string> names;
   for (const auto& c : input.assembly.components) names.push_back(c.name);
   timings.measure("write", [&] {
@@ -115,16 +118,16 @@ int run_mesh(const std::vector<std::string>& argv) {
                     {"direct_hexahedra", r.direct_hexahedra},
                     {"direct_quadrilaterals", r.direct_quadrilaterals},
                     {"direct_share", r.mesh.hexes.empty() ? 0.0 : double(r.direct_quadrilaterals + r.direct_hexahedra) / r.mesh.hexes.size()},
-                    {"volume", c.volume},
-                    {"min_scaled_jacobian", c.min_scaled_jacobian},
-                    {"mean_edge_length", c.mean_edge_length},
+                    {"volume", run_check ? Json(c.volume) : Json(nullptr)},
+                    {"min_scaled_jacobian", run_check ? Json(c.min_scaled_jacobian) : Json(nullptr)},
+                    {"mean_edge_length", run_check ? Json(c.mean_edge_length) : Json(nullptr)},
                     {"size", r.size_abs},
                     {"angle_divisions", r.angle_divisions},
                     {"core_radius", r.core_radius_abs},
                     {"core_cells", r.core_cells},
                     {"region_methods", r.region_methods},
                     {"files", files}};
-  report["check"] = {{"hexahedra", c.hexahedra},
+  if (run_check) report["check"] = {{"hexahedra", c.hexahedra},
                      {"nodes", c.nodes},
                      {"volume", c.volume},
                      {"boundary_area", c.boundary_area},
