@@ -1,0 +1,142 @@
+// The real models of ../shared/data: expected axis and order per model, with the Δθ_max used
+// and the residual found (printed). How each expectation was established is in the table.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "support/test_support.h"
+#include "symhex/classify/classify_assembly.h"
+#include "symhex/core/error.h"
+#include "symhex/io/read_assembly.h"
+
+using namespace symhex;
+
+namespace {
+
+struct Expectation {
+  const char* files;        // space-separated, relative to ../shared/data
+  Vec3 axis_point, axis_dir;
+  int component;            // which component's order is checked (-1: all listed in `orders`)
+  int order;                // expected global order of that component
+  double delta_theta_max_deg;
+  const char* how;          // how the expectation was established
+};
+
+// PROVENANCE.txt hand checks (renders + rotation test), re-checked here with a given axis.
+const Expectation kTable[] = {
+    {"laufrad_impeller/laufrad.stl", {0, 0, 0}, {0, 0, 1}, 0, 14, 20,
+     "PROVENANCE: C14 blades between hub disc and shroud"},
+    {"mcad_spur_gear/spur_gear.stl", {0, 0, 0}, {0, 0, 1}, 0, 6, 20,
+     "PROVENANCE: 30 teeth (C30) and 6 holes (C6): gcd 6"},
+    {"pump_nut/pump_nut.stl", {81.3, 0, 0}, {0, 1, 0}, 0, 6, 20,
+     "PROVENANCE: C6 hex nut; 4 flipped edges handled without repair (orientation-agnostic dihedrals)"},
+    // Borderline: its r = 15 bore is tessellated with ~45° facets, a polygon under the default
+    // 20° (order 1 then); axisymmetric once Δθ_max admits those facets as a circle.
+    {"pump_topcover/pump_topcover.stl", {81.3, 0, 0}, {0, 1, 0}, 0, 0, 50,
+     "PROVENANCE: axisymmetric dome cover; Δθ_max 50° (bore facets ~45°)"},
+    {"kurbelwelle_crankshaft/Kurbelwelle.stl", {0, 0, 0}, {0, 1, 0}, 0, 1, 20,
+     "PROVENANCE: no global symmetry (crank webs)"},
+};
+
+Assembly read(const std::string& files) {
+  std::vector<std::string> paths;
+  std::size_t s = 0;
+  while (s < files.size()) {
+    std::size_t e = files.find(' ', s);
+    if (e == std::string::npos) e = files.size();
+    paths.push_back(test::shared_data(files.substr(s, e - s)).string());
+    s = e + 1;
+  }
+  return read_assembly(paths);
+}
+
+double line_distance(const Axis& a, const Axis& b, double extent) {
+  const double ang = std::acos(std::min(1.0, std::abs(dot(a.direction, b.direction))));
+  const Vec3 rel = b.point - a.point;
+  return std::max(ang * extent, norm(rel - a.direction * dot(rel, a.direction)));
+}
+
+}  // namespace
+
+TEST_CASE("real models: expected orders about the hand-checked axis and the detected one", "[classify][real]") {
+  for (const Expectation& e : kTable) {
+    INFO(e.files << " (" << e.how << ")");
+    const Assembly a = read(e.files);
+    ClassifyOptions o;
+    o.delta_theta_max_rad = e.delta_theta_max_deg * M_PI / 180;
+    const ClassifyResult given = classify_assembly(a, make_axis(e.axis_point, e.axis_dir), o);
+    const ComponentSymmetry& cs = given.components[e.component];
+    std::printf("[classify] %-40s dtheta_max %4.0f deg  order %3d (expected %3d)  residual %.3g  threshold %.3g\n",
+                e.files, e.delta_theta_max_deg, cs.order, e.order, cs.residual_abs, cs.threshold_abs);
+    CHECK(cs.order == e.order);
+    if (e.order >= 2) CHECK(cs.residual_abs <= o.outlier_factor * cs.threshold_abs);
+    const ClassifyResult det = classify_assembly(a, std::nullopt, o);
+    const double extent = a.bbox().diagonal();
+    std::printf("[classify] %-40s detected axis off by %.3g (diagonal %.4g)  order %d\n", e.files,
+                line_distance(given.axis, det.axis, extent), extent, det.components[e.component].order);
+    CHECK(line_distance(given.axis, det.axis, extent) < 2e-3 * extent);
+    CHECK(det.components[e.component].order == e.order);
+  }
+}
+
+TEST_CASE("real models: turbo3d blades are 9 congruent components on an axisymmetric hub", "[classify][real]") {
+  std::string files;
+  for (int i = 1; i <= 11; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "turbo3d_impeller/t3d_impeller_%02d.stl", i);
+    files += (i > 1 ? " " : "") + std::string(name);
+  }
+  const Assembly a = read(files);
+  const ClassifyResult r = classify_assembly(a, make_axis({0, 0, 0}, {0, 1, 0}));
+  // Blades: components 1, 2, 4..10 (03 is a 12-triangle stray box, 11 the hub).
+  bool found = false;
+  for (const CongruentSet& s : r.congruent) {
+    if (s.members.size() != 9) continue;
+    found = true;
+    std::vector<double> rot;
+    for (double x : s.rotations) rot.push_back(std::remainder(x, 2 * M_PI / 9));
+    for (double x : rot) CHECK(std::abs(x) < 2e-3);  // multiples of 40°
+    std::printf("[classify] turbo3d: 9 congruent blades, residual %.3g\n", s.residual_abs);
+  }
+  CHECK(found);
+  CHECK(r.components[10].order == 0);
+}
+
+TEST_CASE("real models: presse_asm parts about the central axis", "[classify][real]") {
+  std::string files;
+  for (int i = 1; i <= 16; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "presse_asm/presse_%02d.stl", i);
+    files += (i > 1 ? " " : "") + std::string(name);
+  }
+  const Assembly a = read(files);
+  const ClassifyResult r = classify_assembly(a, make_axis({0, 0, 0}, {0, 1, 0}));
+  for (std::size_t c = 0; c < r.components.size(); ++c)
+    std::printf("[classify] presse_%02zu order %d residual %.3g threshold %.3g\n", c + 1, r.components[c].order,
+                r.components[c].residual_abs, r.components[c].threshold_abs);
+  // PROVENANCE: base plate 01 has a tab (C1); 10, 13, 16 axisymmetric; 12 and 15 C6; 06, 07 C4.
+  CHECK(r.components[0].order == 1);
+  for (int c : {9, 12, 15}) CHECK(r.components[c].order == 0);
+  // The four columns 02..05 are one master plus rotations.
+  bool columns = false;
+  for (const CongruentSet& s : r.congruent) columns |= s.members == std::vector<int>{1, 2, 3, 4};
+  CHECK(columns);
+}
+
+TEST_CASE("real models: occt_motor has several axes, a clear error naming components", "[classify][real]") {
+  std::string files;
+  for (int i = 1; i <= 17; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "occt_motor/Motor-c_%02d.stl", i);
+    files += (i > 1 ? " " : "") + std::string(name);
+  }
+  const Assembly a = read(files);
+  try {
+    classify_assembly(a, std::nullopt);
+    FAIL("no error");
+  } catch (const GeometryError& e) {
+    std::printf("[classify] occt_motor: %s\n", e.what());
+    CHECK_THAT(e.what(), Catch::Contains("no common axis") && Catch::Contains("Motor-c_"));
+  }
+}
