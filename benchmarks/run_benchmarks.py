@@ -268,7 +268,7 @@ def hex_scaled_jacobians(points, hexes):
     return sj.min(axis=1)
 
 
-def measure_msh(path, kind):
+def measure_msh(path, kind, box=None):
     import contextlib
     import meshio
     with contextlib.redirect_stdout(io.StringIO()):  # meshio prints warnings on stdout
@@ -279,7 +279,13 @@ def measure_msh(path, kind):
     cells = np.concatenate(blocks)
     figures = mesh_figures(m.points, cells, TET_EDGES if kind == "tetra" else HEX_EDGES)
     sj = hex_scaled_jacobians(m.points, cells) if kind == "hexahedron" else None
-    return figures, sj
+    outside = 0
+    if box is not None:  # Gmsh occasionally places nodes far off (failed reparametrisations)
+        lo, hi = box
+        margin = 0.01 * float(np.linalg.norm(hi - lo))
+        p = m.points[np.unique(cells)]
+        outside = int(np.count_nonzero(np.any((p < lo - margin) | (p > hi + margin), axis=1)))
+    return figures, sj, outside
 
 
 GEO = """// written by benchmarks/run_benchmarks.py
@@ -294,10 +300,10 @@ Mesh.SubdivisionAlgorithm = {subdivision};
 """
 
 
-def run_gmsh(comp_stls, size, hexes, work, timeout):
+def run_gmsh(comp_stls, size, hexes, work, timeout, box=None):
     """Sums over one Gmsh run per component."""
     kind = "hexahedron" if hexes else "tetra"
-    total = dict(elements=0, nodes=0, edges=0, length=0.0, seconds=0.0, mem=0.0, sj=[])
+    total = dict(elements=0, nodes=0, edges=0, length=0.0, seconds=0.0, mem=0.0, sj=[], outside=0)
     for i, stl in enumerate(comp_stls):
         geo = os.path.join(work, f"c{i}_{'hex' if hexes else 'tet'}.geo")
         msh = geo[:-4] + ".msh"
@@ -310,10 +316,11 @@ def run_gmsh(comp_stls, size, hexes, work, timeout):
         total["mem"] = max(total["mem"], mem or 0.0)
         if status != 0 or not os.path.exists(msh):
             return None, f"gmsh {status} on component {i}: {last_line(err + out)}"
-        got = measure_msh(msh, kind)
+        got = measure_msh(msh, kind, box)
         if got is None:
             return None, f"gmsh wrote no {kind} for component {i}: {last_line(err + out)}"
-        (elements, nodes, edges, length), sj = got
+        (elements, nodes, edges, length), sj, outside = got
+        total["outside"] += outside
         total["elements"] += elements
         total["nodes"] += nodes
         total["edges"] += edges
@@ -323,7 +330,8 @@ def run_gmsh(comp_stls, size, hexes, work, timeout):
         os.remove(msh)
     row = dict(elements=total["elements"], nodes=total["nodes"],
                mean_edge_length=total["length"] / max(total["edges"], 1),
-               seconds=total["seconds"], peak_memory_mb=total["mem"], status="ok")
+               seconds=total["seconds"], peak_memory_mb=total["mem"],
+               status="ok" if not total["outside"] else f"ok, but {total['outside']} nodes outside the input box")
     if total["sj"]:
         sj = np.concatenate(total["sj"])
         row["min_scaled_jacobian"], row["mean_scaled_jacobian"] = float(sj.min()), float(sj.mean())
@@ -511,7 +519,7 @@ def main():
                 if not have_gmsh:
                     row["status"] = "gmsh not installed"
                 else:
-                    got, why = run_gmsh(comp_stls, size, hexes, work, a.timeout)
+                    got, why = run_gmsh(comp_stls, size, hexes, work, a.timeout, (pts.min(axis=0), pts.max(axis=0)))
                     if got is None:
                         row["status"] = why
                     else:
