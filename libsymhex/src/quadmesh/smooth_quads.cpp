@@ -94,7 +94,8 @@ void smooth_quads(std::vector<Vec2>& nodes, const std::vector<Quad>& quads, std:
       }
       scale = std::max(scale, norm(target - old));
     }
-    if (moved == 0) break;
+    // Converged once no node moves by more than 1 % of its largest Laplacian pull.
+    if (moved == 0 || moved < 1e-2 * scale) break;
   }
   // Local search on the worst quads: maximise the worst scaled Jacobian around a node.
   for (int pass = 0; pass < 3; ++pass) {

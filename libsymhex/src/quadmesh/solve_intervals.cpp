@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 #include "symhex/core/error.h"
@@ -59,7 +61,7 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
   };
   // Deviation cost e_i >= f((n_i - t_i) / t_i) with f convex: |x| plus a piecewise-linear
   // x² (tangents), so an excess spreads over many curves instead of piling on one.
-  static const double kTangents[] = {0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1, 1.5, 2, 3, 5, 8, 13};
+  static const double kTangents[] = {0.1, 0.25, 0.5, 1, 2, 4, 8};
   for (int i = 0; i < n; ++i) {
     double t = std::max(p.curves[static_cast<std::size_t>(i)].target, 1e-3);
     // |x| ≤ e: e·t ± n ≥ ±t.
@@ -111,6 +113,9 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
     }
     add_row(terms, GLP_FX, c.value, c.value);
   }
+  // A constant term turns GLPK's relative gap into an absolute one (≈ 2e-4 per curve): with
+  // targets met almost exactly the optimum is near 0 and a purely relative gap never closes.
+  glp_set_obj_coef(lp, 0, with_objective ? 0.02 * (n + 1) : 0.0);
   glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
   glp_iocp parm;
   glp_init_iocp(&parm);
@@ -121,6 +126,7 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
   // good as optimal, and proving optimality among many near-ties is what costs time.
   parm.mip_gap = 1e-2;
   parm.fp_heur = GLP_ON;
+  parm.bt_tech = GLP_BT_DFS;  // dive: a feasible incumbent early matters more than the bound
   parm.gmi_cuts = GLP_ON;
   parm.mir_cuts = GLP_ON;
   int ret = glp_intopt(lp, &parm);
@@ -128,7 +134,7 @@ GlpkSolve run_glpk(const IntervalProblem& p, const std::vector<char>& active, bo
   int status = glp_mip_status(lp);
   if ((ret == 0 || ret == GLP_ETMLIM || ret == GLP_EMIPGAP) && (status == GLP_OPT || status == GLP_FEAS)) {
     out.feasible = true;
-    out.objective = glp_mip_obj_val(lp);
+    out.objective = glp_mip_obj_val(lp) - glp_get_obj_coef(lp, 0);
     for (int i = 0; i < n; ++i) out.counts.push_back(static_cast<int>(std::lround(glp_mip_col_val(lp, col + i))));
   } else if (ret == GLP_ETMLIM) {
     glp_delete_prob(lp);
@@ -165,7 +171,109 @@ std::string describe(const IntervalProblem& p, const IntervalConstraint& c) {
 
 }  // namespace
 
+namespace {
+
+IntervalSolution solve_reduced(const IntervalProblem& problem, const IntervalOptions& options);
+
+// Curves with the same target, bound, weight and the same coefficient in the same
+// constraints are interchangeable (e.g. the many segments of a polygonal hole): every
+// constraint sees only their sum, and by convexity the cost is least with an even split.
+// So each such group becomes one variable (target, min and weight scaled by its size),
+// solved once, then split as evenly as integers allow.
+IntervalSolution solve_grouped(const IntervalProblem& problem, const IntervalOptions& options) {
+  const std::size_t n = problem.curves.size();
+  std::vector<std::vector<std::pair<std::size_t, int>>> member(n);
+  for (std::size_t k = 0; k < problem.constraints.size(); ++k) {
+    const IntervalConstraint& c = problem.constraints[k];
+    std::vector<std::pair<int, int>> merged;
+    for (std::size_t j = 0; j < c.curves.size(); ++j) {
+      auto it = std::find_if(merged.begin(), merged.end(), [&](auto& e) { return e.first == c.curves[j]; });
+      if (it == merged.end()) merged.emplace_back(c.curves[j], c.coefficients[j]);
+      else it->second += c.coefficients[j];
+    }
+    for (auto& [v, coef] : merged) member[static_cast<std::size_t>(v)].emplace_back(k, coef);
+  }
+  // Targets equal to 1e-6 intervals count as equal (equal segments differ by rounding).
+  std::map<std::tuple<long long, int, double, std::vector<std::pair<std::size_t, int>>>, int> key_to_group;
+  std::vector<int> group(n);
+  std::vector<std::vector<int>> members;
+  for (std::size_t i = 0; i < n; ++i) {
+    const IntervalCurve& c = problem.curves[i];
+    auto key = std::make_tuple(std::llround(c.target * 1e6), c.min, c.weight, member[i]);
+    auto it = key_to_group.find(key);
+    if (it == key_to_group.end()) {
+      it = key_to_group.emplace(key, static_cast<int>(members.size())).first;
+      members.emplace_back();
+    }
+    group[i] = it->second;
+    members[static_cast<std::size_t>(it->second)].push_back(static_cast<int>(i));
+  }
+  if (members.size() == n) return solve_reduced(problem, options);
+  IntervalProblem reduced;
+  for (const auto& m : members) {
+    IntervalCurve c = problem.curves[static_cast<std::size_t>(m[0])];
+    const double size = static_cast<double>(m.size());
+    if (m.size() > 1) c.name += " (and " + std::to_string(m.size() - 1) + " alike)";
+    double sum = 0;
+    for (int i : m) sum += problem.curves[static_cast<std::size_t>(i)].target;
+    c.target = sum;
+    c.min *= static_cast<int>(m.size());
+    c.weight *= size;
+    reduced.curves.push_back(c);
+  }
+  for (const IntervalConstraint& c : problem.constraints) {
+    IntervalConstraint r = c;
+    r.curves.clear();
+    r.coefficients.clear();
+    std::vector<std::pair<int, int>> merged;  // a group counts once, with its members' coefficient
+    for (std::size_t j = 0; j < c.curves.size(); ++j) {
+      int g = group[static_cast<std::size_t>(c.curves[j])];
+      if (std::find_if(merged.begin(), merged.end(), [&](auto& e) { return e.first == g; }) != merged.end()) continue;
+      int coef = 0;
+      for (auto& [k, v] : member[static_cast<std::size_t>(c.curves[j])])
+        if (&problem.constraints[k] == &c) coef = v;
+      merged.emplace_back(g, coef);
+    }
+    for (auto& [g, coef] : merged) {
+      r.curves.push_back(g);
+      r.coefficients.push_back(coef);
+    }
+    reduced.constraints.push_back(r);
+  }
+  IntervalSolution rs = solve_reduced(reduced, options);
+  IntervalSolution sol;
+  sol.counts.assign(n, 0);
+  for (std::size_t g = 0; g < members.size(); ++g) {
+    const int m = static_cast<int>(members[g].size());
+    const int total = rs.counts[g];
+    for (int k = 0; k < m; ++k) sol.counts[static_cast<std::size_t>(members[g][static_cast<std::size_t>(k)])] = total / m + (k < total % m ? 1 : 0);
+  }
+  sol.objective = rs.objective;
+  for (std::size_t k = 0; k < problem.constraints.size(); ++k)
+    if (!problem.constraints[k].hard && !holds(problem.constraints[k], sol.counts))
+      sol.violated_soft.push_back(static_cast<int>(k));
+  return sol;
+}
+
+}  // namespace
+
 IntervalSolution solve_intervals(const IntervalProblem& problem, const IntervalOptions& options) {
+  const int n = static_cast<int>(problem.curves.size());
+  for (std::size_t k = 0; k < problem.constraints.size(); ++k) {
+    const IntervalConstraint& c = problem.constraints[k];
+    if (c.curves.size() != c.coefficients.size())
+      throw InputError("interval constraint " + std::to_string(k) + ": curves and coefficients differ in size");
+    for (int v : c.curves)
+      if (v < 0 || v >= n) throw InputError("interval constraint " + std::to_string(k) + ": curve " +
+                                            std::to_string(v) + " out of range");
+    if (c.modulus < 0) throw InputError("interval constraint " + std::to_string(k) + ": negative modulus");
+  }
+  return solve_grouped(problem, options);
+}
+
+namespace {
+
+IntervalSolution solve_reduced(const IntervalProblem& problem, const IntervalOptions& options) {
   const int n = static_cast<int>(problem.curves.size());
   for (std::size_t k = 0; k < problem.constraints.size(); ++k) {
     const IntervalConstraint& c = problem.constraints[k];
@@ -211,6 +319,8 @@ IntervalSolution solve_intervals(const IntervalProblem& problem, const IntervalO
       sol.violated_soft.push_back(static_cast<int>(k));
   return sol;
 }
+
+}  // namespace
 
 IntervalConstraint make_equal(int a, int b, const std::string& label) {
   IntervalConstraint c;
