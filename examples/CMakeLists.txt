@@ -18,3 +18,10 @@ add_custom_command(OUTPUT ${SYMHEX_EXAMPLES_DIR}/.stamp
   DEPENDS symhex_make_examples
   COMMENT "Generating the bundled examples")
 add_custom_target(symhex_examples ALL DEPENDS ${SYMHEX_EXAMPLES_DIR}/.stamp)
+
+# Every program in examples/ runs under CTest.
+if(BUILD_TESTING)
+  add_test(NAME "examples: symhex-make-examples writes the bundled examples"
+           COMMAND symhex_make_examples ${CMAKE_CURRENT_BINARY_DIR}/examples_test_output)
+  set_tests_properties("examples: symhex-make-examples writes the bundled examples" PROPERTIES LABELS examples)
+endif()

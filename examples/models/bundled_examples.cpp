@@ -122,22 +122,22 @@ ExampleInfo info_discs() {
 }
 
 // ---- (c) flange with hub, bore and bolt holes ------------------------------------------------
-// Revolved L profile (plate r 15-90, z 0-12; hub r 15-35 up to z 40) minus 8 bolt holes
-// r = 6 on the 65 circle, by an exact boolean difference.
+// Plate r 15-90, z 0-12, with 8 bolt holes r = 6 on the 65 circle, and a hub r 15-35 up to
+// z 40: two stacked extrusion layers (one continuous bore wall), no boolean.
 constexpr double kFlBore = 15, kFlOuter = 90, kFlT = 12, kFlHub = 35, kFlTop = 40, kBolt = 6, kBoltPitch = 65;
 constexpr int kBolts = 8;
 
 std::vector<Component> build_flange() {
-  const TriangleMesh body = revolve_profile(
-      {{kFlBore, 0}, {kFlOuter, 0}, {kFlOuter, kFlT}, {kFlHub, kFlT}, {kFlHub, kFlTop}, {kFlBore, kFlTop}}, kSeg);
-  std::vector<TriangleMesh> bolts;
-  // Half a facet of phase: no hole vertex sits on the plate's radial edges.
-  const TriangleMesh tool = make_cylinder(kBolt, -1, kFlT + 1, kSeg, M_PI / kSeg);
+  Polygon2 plate, hub;
+  plate.outer = make_regular_polygon({0, 0}, kFlOuter, kSeg);
+  plate.holes.push_back(make_regular_polygon({0, 0}, kFlBore, kSeg));
   for (int j = 0; j < kBolts; ++j) {
     const double t = division_angle(j, kBolts);
-    bolts.push_back(translate(tool, {kBoltPitch * std::cos(t), kBoltPitch * std::sin(t), 0}));
+    plate.holes.push_back(make_regular_polygon({kBoltPitch * std::cos(t), kBoltPitch * std::sin(t)}, kBolt, kSeg));
   }
-  return {{"flange", "", 0, subtract(body, merge_meshes(bolts))}};
+  hub.outer = make_regular_polygon({0, 0}, kFlHub, kSeg);
+  hub.holes.push_back(make_regular_polygon({0, 0}, kFlBore, kSeg));
+  return {{"flange", "", 0, extrude_layers({{plate, 0, kFlT}, {hub, kFlT, kFlTop}})}};
 }
 
 ExampleInfo info_flange() {
@@ -207,7 +207,8 @@ std::vector<Component> build_engine5() {
   const TriangleMesh casing_body = make_annulus(kCasIn, kCasOut, kCas0, kCas1, kSeg);
   // A port: a cylinder along x through the wall, then turned to its angle.
   const Axis y_axis{{0, 0, 0}, {0, 1, 0}}, z_axis{{0, 0, 0}, {0, 0, 1}};
-  const TriangleMesh port = translate(rotate(make_cylinder(kPortR, kCasIn - 10, kCasOut + 10, kSeg), y_axis, M_PI / 2),
+  // Half a facet of phase: no port vertex in the meridian plane of a casing facet edge.
+  const TriangleMesh port = translate(rotate(make_cylinder(kPortR, kCasIn - 10, kCasOut + 10, kSeg, M_PI / kSeg), y_axis, M_PI / 2),
                                       {0, 0, kPortZ});
   std::vector<TriangleMesh> ports;
   for (int j = 0; j < kPorts; ++j) ports.push_back(rotate(port, z_axis, division_angle(j, kPorts, M_PI / kPorts)));

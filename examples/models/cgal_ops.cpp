@@ -78,6 +78,35 @@ TriangleMesh to_triangle_mesh(EMesh& m) {
   return out;
 }
 
+// CGAL's corefinement orders its output by box addresses (ID_FROM_BOX_ADDRESS), i.e. by the
+// heap layout of the calling process. Sorting vertices by coordinates and triangles by their
+// indices makes the result a function of the geometry alone.
+TriangleMesh canonical_order(TriangleMesh m) {
+  std::vector<std::uint32_t> order(m.vertices.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+  auto less = [&](std::uint32_t a, std::uint32_t b) {
+    const Vec3 &p = m.vertices[a], &q = m.vertices[b];
+    if (p.x != q.x) return p.x < q.x;
+    if (p.y != q.y) return p.y < q.y;
+    return p.z < q.z;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<std::uint32_t> rank(order.size());
+  TriangleMesh out;
+  out.vertices.reserve(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    rank[order[i]] = std::uint32_t(i);
+    out.vertices.push_back(m.vertices[order[i]]);
+  }
+  for (auto t : m.triangles) {
+    for (auto& i : t) i = rank[i];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    out.triangles.push_back(t);
+  }
+  std::sort(out.triangles.begin(), out.triangles.end());
+  return out;
+}
+
 enum class BooleanOp { kUnion, kDifference, kIntersection };
 
 TriangleMesh run_boolean(const TriangleMesh& a, const TriangleMesh& b, BooleanOp op) {
@@ -116,7 +145,7 @@ TriangleMesh run_boolean(const TriangleMesh& a, const TriangleMesh& b, BooleanOp
     r = std::move(fixed);
   }
   verify_solid(r, std::string(name) + ": result after rounding to double");
-  return r;
+  return canonical_order(std::move(r));
 }
 
 }  // namespace
@@ -225,8 +254,26 @@ void verify_solid(const TriangleMesh& mesh, const std::string& name) {
 // Constrained Delaunay triangulation of planar loops
 // ------------------------------------------------------------------------------------------
 
+namespace {
+std::vector<std::array<std::uint32_t, 3>> triangulate_impl(const std::vector<std::vector<Vec2>>& region_loops,
+                                                           const std::vector<std::vector<Vec2>>& imprint_loops,
+                                                           bool keep_all);
+}
+
 std::vector<std::array<std::uint32_t, 3>> detail::triangulate_region(
     const std::vector<std::vector<Vec2>>& region_loops, const std::vector<std::vector<Vec2>>& imprint_loops) {
+  return triangulate_impl(region_loops, imprint_loops, false);
+}
+
+std::vector<std::array<std::uint32_t, 3>> detail::triangulate_loops(const std::vector<std::vector<Vec2>>& loops) {
+  return triangulate_impl({}, loops, true);
+}
+
+namespace {
+std::vector<std::array<std::uint32_t, 3>> triangulate_impl(const std::vector<std::vector<Vec2>>& region_loops,
+                                                           const std::vector<std::vector<Vec2>>& imprint_loops,
+                                                           bool keep_all) {
+  using detail::twice_signed_area;
   using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, IK>;
   using Fb0 = CGAL::Constrained_triangulation_face_base_2<IK>;
   using Fb = CGAL::Triangulation_face_base_with_info_2<int, IK, Fb0>;
@@ -313,8 +360,9 @@ std::vector<std::array<std::uint32_t, 3>> detail::triangulate_region(
   }
   std::vector<std::array<std::uint32_t, 3>> out;
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
-    if (f->info() % 2 == 1) out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+    if (keep_all || f->info() % 2 == 1) out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
   return out;
 }
+}  // namespace
 
 }  // namespace symhex::models

@@ -17,6 +17,10 @@ namespace symhex::models::detail {
 std::vector<std::array<std::uint32_t, 3>> triangulate_region(const std::vector<std::vector<Vec2>>& region_loops,
                                                              const std::vector<std::vector<Vec2>>& imprint_loops);
 
+/// All finite triangles (counter-clockwise) of the constrained Delaunay triangulation of the
+/// loops, indexed into their concatenation; the caller classifies them.
+std::vector<std::array<std::uint32_t, 3>> triangulate_loops(const std::vector<std::vector<Vec2>>& loops);
+
 /// Twice the signed area of a closed loop (positive when counter-clockwise).
 double twice_signed_area(const std::vector<Vec2>& loop);
 

@@ -84,3 +84,84 @@ TriangleMesh extrude_polygon(const Polygon2& region, double z0, double z1,
 }
 
 }  // namespace symhex::models
+
+namespace symhex::models {
+
+namespace {
+// Even-odd point in region (outer + holes).
+bool inside_region(const Polygon2& r, Vec2 p) {
+  bool in = false;
+  auto scan = [&](const std::vector<Vec2>& l) {
+    for (std::size_t i = 0, n = l.size(); i < n; ++i) {
+      const Vec2 a = l[i], b = l[(i + 1) % n];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+    }
+  };
+  scan(r.outer);
+  for (const auto& h : r.holes) scan(h);
+  return in;
+}
+}  // namespace
+
+TriangleMesh extrude_layers(const std::vector<ExtrusionLayer>& layers) {
+  if (layers.empty()) throw GeometryError("extrude_layers: no layer");
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    if (!(layers[k].z0 < layers[k].z1)) throw GeometryError("extrude_layers: layer " + std::to_string(k) + " has z0 >= z1");
+    if (k > 0 && layers[k].z0 != layers[k - 1].z1)
+      throw GeometryError("extrude_layers: layer " + std::to_string(k) + " does not start where layer " +
+                          std::to_string(k - 1) + " ends");
+  }
+  // Oriented loops per layer: material on the left.
+  std::vector<std::vector<std::vector<Vec2>>> loops(layers.size());
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    loops[k].push_back(layers[k].region.outer);
+    if (detail::twice_signed_area(loops[k].back()) < 0) std::reverse(loops[k].back().begin(), loops[k].back().end());
+    for (const auto& h : layers[k].region.holes) {
+      loops[k].push_back(h);
+      if (detail::twice_signed_area(loops[k].back()) > 0) std::reverse(loops[k].back().begin(), loops[k].back().end());
+    }
+  }
+  TriangleMesh m;
+  std::map<std::array<double, 3>, std::uint32_t> ids;
+  auto id = [&](Vec2 p, double z) {
+    auto [it, inserted] = ids.try_emplace({p.x, p.y, z}, static_cast<std::uint32_t>(m.vertices.size()));
+    if (inserted) m.vertices.push_back({p.x, p.y, z});
+    return it->second;
+  };
+  for (std::size_t plane = 0; plane <= layers.size(); ++plane) {
+    const ExtrusionLayer* below = plane > 0 ? &layers[plane - 1] : nullptr;
+    const ExtrusionLayer* above = plane < layers.size() ? &layers[plane] : nullptr;
+    const double z = above ? above->z0 : below->z1;
+    std::vector<std::vector<Vec2>> plane_loops;
+    for (const ExtrusionLayer* l : {below, above}) {
+      if (!l) continue;
+      for (const auto& loop : loops[l - layers.data()]) {
+        bool repeated = false;
+        for (const auto& q : plane_loops) repeated = repeated || q == loop;
+        if (!repeated) plane_loops.push_back(loop);
+      }
+    }
+    std::vector<Vec2> flat;
+    for (const auto& l : plane_loops) flat.insert(flat.end(), l.begin(), l.end());
+    for (const auto& t : detail::triangulate_loops(plane_loops)) {
+      const Vec2 c = (flat[t[0]] + flat[t[1]] + flat[t[2]]) * (1.0 / 3);
+      const bool in_below = below && inside_region(below->region, c);
+      const bool in_above = above && inside_region(above->region, c);
+      if (in_below == in_above) continue;
+      const std::uint32_t a = id(flat[t[0]], z), b = id(flat[t[1]], z), d = id(flat[t[2]], z);
+      if (in_below) m.triangles.push_back({a, b, d});  // top of the material below
+      else m.triangles.push_back({a, d, b});           // bottom of the material above
+    }
+  }
+  for (std::size_t k = 0; k < layers.size(); ++k)
+    for (const auto& l : loops[k])
+      for (std::size_t i = 0, n = l.size(); i < n; ++i) {
+        const std::uint32_t a0 = id(l[i], layers[k].z0), b0 = id(l[(i + 1) % n], layers[k].z0);
+        const std::uint32_t a1 = id(l[i], layers[k].z1), b1 = id(l[(i + 1) % n], layers[k].z1);
+        m.triangles.push_back({a0, b0, b1});
+        m.triangles.push_back({a0, b1, a1});
+      }
+  return m;
+}
+
+}  // namespace symhex::models

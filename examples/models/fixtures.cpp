@@ -57,16 +57,6 @@ Fixture plate_with_holes(const std::vector<Vec2>& centers, const std::vector<dou
   return f;
 }
 
-// n pattern holes as one mesh of disjoint cylinders (one boolean cuts them all).
-TriangleMesh hole_tools(int n, const TriangleMesh& tool, const PlateParams& p) {
-  std::vector<TriangleMesh> tools;
-  for (int j = 0; j < n; ++j) {
-    const Vec2 c = hole_center(j, n, p);
-    tools.push_back(translate(tool, {c.x, c.y, 0}));
-  }
-  return merge_meshes(tools);
-}
-
 void check_n(int n, const char* what) {
   if (n < 1) throw GeometryError(std::string(what) + ": need at least one feature, got " + std::to_string(n));
 }
@@ -122,11 +112,11 @@ Fixture make_flange_with_dowel(int n_holes, int rim_segments, int hole_segments,
 Fixture make_blind_holes(int n_holes, int rim_segments, int hole_segments, double depth, const PlateParams& p) {
   check_n(n_holes, "make_blind_holes");
   if (!(depth > 0 && depth < p.thickness)) throw GeometryError("make_blind_holes: need 0 < depth < thickness");
-  const double rh = hole_radius_for(n_holes, p);
-  const TriangleMesh plate = extrude_polygon(plate_region(rim_segments, p), 0, p.thickness);
-  const TriangleMesh tool = make_cylinder(rh, p.thickness - depth, p.thickness + 1, hole_segments);
+  const double rh = hole_radius_for(n_holes, p), zb = p.thickness - depth;
+  Polygon2 drilled = plate_region(rim_segments, p);
+  for (int j = 0; j < n_holes; ++j) drilled.holes.push_back(make_regular_polygon(hole_center(j, n_holes, p), rh, hole_segments));
   Fixture f;
-  f.mesh = subtract(plate, hole_tools(n_holes, tool, p));
+  f.mesh = extrude_layers({{plate_region(rim_segments, p), 0, zb}, {drilled, zb, p.thickness}});
   f.faceted_volume =
       (plate_faceted_area(rim_segments, p) * p.thickness - n_holes * regular_polygon_area(rh, hole_segments) * depth);
   f.smooth_volume = plate_smooth_area(p) * p.thickness - n_holes * M_PI * rh * rh * depth;
@@ -142,11 +132,13 @@ Fixture make_counterbored_holes(int n_holes, int rim_segments, int hole_segments
   if (!(cb_radius > rh && cb_depth > 0 && cb_depth < p.thickness))
     throw GeometryError("make_counterbored_holes: need cb_radius > hole radius and 0 < cb_depth < thickness");
   const double t = p.thickness, zc = t - cb_depth;
-  const TriangleMesh plate = extrude_polygon(plate_region(rim_segments, p), 0, t);
-  const TriangleMesh tool =
-      revolve_profile({{0, -1}, {rh, -1}, {rh, zc}, {cb_radius, zc}, {cb_radius, t + 1}, {0, t + 1}}, hole_segments);
+  Polygon2 through = plate_region(rim_segments, p), counterbore = through;
+  for (int j = 0; j < n_holes; ++j) {
+    through.holes.push_back(make_regular_polygon(hole_center(j, n_holes, p), rh, hole_segments));
+    counterbore.holes.push_back(make_regular_polygon(hole_center(j, n_holes, p), cb_radius, hole_segments));
+  }
   Fixture f;
-  f.mesh = subtract(plate, hole_tools(n_holes, tool, p));
+  f.mesh = extrude_layers({{through, 0, zc}, {counterbore, zc, t}});
   f.faceted_volume = plate_faceted_area(rim_segments, p) * t -
                      n_holes * (regular_polygon_area(rh, hole_segments) * zc +
                                 regular_polygon_area(cb_radius, hole_segments) * cb_depth);

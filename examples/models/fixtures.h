@@ -54,11 +54,11 @@ Fixture make_flange_missing_hole(int n_holes, int missing, int rim_segments, int
 Fixture make_flange_with_dowel(int n_holes, int rim_segments, int hole_segments, const PlateParams& p = {});
 
 /// Blind holes: the plate with n holes drilled from the top face to `depth` (< thickness),
-/// flat bottomed (boolean difference). Order n. Faceted volume closed form.
+/// flat bottomed (two stacked extrusion layers; no boolean). Order n. Faceted volume closed form.
 Fixture make_blind_holes(int n_holes, int rim_segments, int hole_segments, double depth, const PlateParams& p = {});
 
 /// Counterbored holes: through holes of p.hole_radius with a counterbore of radius
-/// cb_radius (> hole radius) and depth cb_depth from the top face (boolean difference).
+/// cb_radius (> hole radius) and depth cb_depth from the top face (stacked extrusion layers).
 /// Order n. Faceted volume closed form.
 Fixture make_counterbored_holes(int n_holes, int rim_segments, int hole_segments, double cb_radius,
                                 double cb_depth, const PlateParams& p = {});

@@ -92,6 +92,19 @@ TriangleMesh extrude_polygon(const Polygon2& region, double z0, double z1,
                              const std::vector<std::vector<Vec2>>& bottom_imprints = {},
                              const std::vector<std::vector<Vec2>>& top_imprints = {});
 
+/// One layer of a stacked extrusion: a planar region extruded over [z0, z1].
+struct ExtrusionLayer {
+  Polygon2 region;
+  double z0 = 0, z1 = 0;
+};
+/// Stacks extrusions into one solid: layers in increasing z, each starting where the previous
+/// ends (layers[k].z1 == layers[k+1].z0). A loop repeated in consecutive layers (same points)
+/// makes one continuous wall; on each plane between layers, one triangulation of all loops
+/// gives the exposed parts (material on one side only). Blind holes, counterbores and a
+/// flange with its hub are built this way without a boolean. Volume Σ polygon_area·height.
+/// @throws GeometryError when layers are not contiguous or loops on a plane cross.
+TriangleMesh extrude_layers(const std::vector<ExtrusionLayer>& layers);
+
 /// A solid made of cells of a cylindrical grid: angular cell i spans divisions [i, i + 1] of a
 /// `divisions`-turn (full turn, periodic), radial cell k spans [radii[k], radii[k+1]], axial
 /// cell l spans [zs[l], zs[l+1]]. The boundary is the faces between filled and empty cells,
