@@ -330,10 +330,16 @@ AxisDetection detect_axis(const Assembly& assembly, const ClassifyOptions& o) {
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     double best = -1;
     Line best_line;
-    for (std::size_t k = 0; k < std::min<std::size_t>(ranked.size(), 4); ++k) {
-      const Line l = refine(tris[c], large[c], hyps[ranked[k].second], o);
+    // The best RANSAC hypotheses and always the inertia axes (noisy facets make many
+    // hypotheses pass nearly as well: inertia breaks the ties).
+    std::vector<std::size_t> tried;
+    for (std::size_t k = 0; k < std::min<std::size_t>(ranked.size(), 4); ++k) tried.push_back(ranked[k].second);
+    for (std::size_t k = 0; k < n_inertia; ++k)
+      if (std::find(tried.begin(), tried.end(), k) == tried.end()) tried.push_back(k);
+    for (std::size_t h : tried) {
+      const Line l = refine(tris[c], large[c], hyps[h], o);
       double r = score(tris[c], large[c], l, o).rank();
-      if (ranked[k].second < n_inertia) r += 1e-3;  // inertia breaks ties
+      if (h < n_inertia) r += 1e-3;  // inertia breaks ties
       if (r > best + 1e-9) best = r, best_line = l;
     }
     own_score[c] = score(tris[c], large[c], best_line, o);
