@@ -124,7 +124,7 @@ TEST_CASE("a bad file among good ones fails the whole run and writes nothing", "
   CHECK((!fs::exists(out) || list_dir(out).empty()));
 }
 
-TEST_CASE("--repair fixes the repairable corpus files", "[io][bad]") {
+TEST_CASE("bad input: the repairable corpus files pass with --repair", "[io][bad]") {
   for (const char* name : {"inconsistent.off", "inside_out.off", "near_duplicate.obj"}) {
     const fs::path out = fresh_dir(std::string("repair_") + name);
     const RunResult r = run_symhex({"info", bad(name), "--repair", "--out", out.string()});
