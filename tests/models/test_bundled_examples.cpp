@@ -259,6 +259,10 @@ TEST_CASE("engine5: exact rotor contacts, a differently tessellated casing/flang
   for (const Vec3& v : spacer.vertices)
     if (v.z == 60) on += disc_bottom.count({v.x, v.y, v.z});
   CHECK(on == 2 * 180);
+  // The casing has no closed-form volume: the 6 ports remove about 6 · π 8² · 10 from the ring.
+  const double ring_volume = (regular_polygon_area(110, 180) - regular_polygon_area(100, 180)) * 120;
+  const double removed = ring_volume - casing.volume();
+  CHECK(removed / (6 * M_PI * 64 * 10) == Approx(1).epsilon(0.02));
   // casing top (z = 140) against the flange ring bottom: 180-gons against 240-gons.
   std::set<std::array<double, 2>> casing_inner, ring_inner;
   for (const Vec3& v : casing.vertices)
