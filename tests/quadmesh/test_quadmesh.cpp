@@ -289,3 +289,14 @@ TEST_CASE("bad polygons are input errors", "[quadmesh]") {
                     Catch::Contains("self-intersecting"));
   CHECK_THROWS_AS(mesh_polygon({{0, 0}, {4, 0}, {4, 4}}, {}, -1), InputError);
 }
+
+TEST_CASE("acute corners: the bound min(0.3, 0.9 sin α_min) holds on a 15° wedge and a triangle", "[quadmesh]") {
+  const double a = 15 * kPi / 180;
+  std::vector<std::vector<Vec2>> shapes = {{{0, 0}, {4, 0}, {4 * std::cos(a), 4 * std::sin(a)}}, {{0, 0}, {4, 0}, {1, 3}}};
+  for (const auto& s : shapes) {
+    QuadMeshResult r = mesh_polygon(s, {}, 0.1);
+    CHECK(r.regions[0].method == "free");
+    check_quality(r, r.regions[0].min_corner_angle_rad);
+    CHECK(relative_error(r.quality.area, polygon_area(s)) < 1e-9);
+  }
+}
