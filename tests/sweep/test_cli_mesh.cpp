@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "support/test_support.h"
 
@@ -60,7 +61,8 @@ TEST_CASE("symhex interfaces lists the axisymmetric contacts of the five-compone
   const Json rep = Json::parse(read_text(out / "report.json"));
   CHECK(rep["interfaces"].size() == 4);
   for (const auto& i : rep["interfaces"]) {
-    CHECK(i["class"] == "axisymmetric-axisymmetric");
+    // The flange ring's face has bolt holes: pseudo-axisymmetric against the casing.
+    CHECK_THAT(i["class"].get<std::string>(), Catch::StartsWith("axisymmetric-"));
     CHECK(i["area"].get<double>() > 0);
     CHECK(i.contains("exact"));
   }
@@ -68,4 +70,44 @@ TEST_CASE("symhex interfaces lists the axisymmetric contacts of the five-compone
   CHECK(std::filesystem::exists(out / "meridian.svg"));
   // Three 3D contact zones exist (slots, ports, bolt holes): the report says they are not computed yet.
   CHECK(rep["warnings"].size() == 1);
+}
+
+TEST_CASE("presse_asm: the axisymmetric contacts of the central stack", "[meridian][cli][slow]") {
+  // Independent reference: PROVENANCE.txt lists the coincident-face contacts found by a
+  // separate 3D analysis at 5e-4 x diagonal: 1-10, 6-7, 6-8, 7-8, 8-9, 9-14, 10-11, 11-12,
+  // 13-14, 13-15, 13-16, 14-15. Part 08 has non-manifold edges and is left out (its error is
+  // asserted below). Those among the rest whose two faces are both faces of revolution, at
+  // least one of them full, must be found in the meridian; 13-14 and 13-15 are contacts of
+  // partial faces (a 3D question).
+  std::vector<std::string> args{"interfaces"};
+  for (int i = 1; i <= 16; ++i) {
+    if (i == 8) continue;
+    char name[64];
+    std::snprintf(name, sizeof name, "presse_asm/presse_%02d.stl", i);
+    args.push_back(shared_data(name).string());
+  }
+  const auto out = fresh_dir("presse");
+  for (const char* a : {"--axis", "0,0,0,0,1,0", "--quiet", "--out"}) args.push_back(a);
+  args.push_back(out.string());
+  const auto r = run_symhex(args);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Json rep = Json::parse(read_text(out / "report.json"));
+  std::set<std::pair<std::string, std::string>> found;
+  for (const auto& i : rep["interfaces"]) {
+    const std::string a = rep["components"][i["components"][0].get<int>()]["name"];
+    const std::string b = rep["components"][i["components"][1].get<int>()]["name"];
+    found.insert({a, b});
+    CHECK(i["area"].get<double>() > 0);
+  }
+  for (auto [a, b] : std::vector<std::pair<int, int>>{{1, 10}, {6, 7}, {9, 14}, {10, 11}, {11, 12}, {13, 16}, {14, 15}}) {
+    char na[32], nb[32];
+    std::snprintf(na, sizeof na, "presse_%02d", a);
+    std::snprintf(nb, sizeof nb, "presse_%02d", b);
+    INFO(na << " - " << nb);
+    CHECK(found.count({na, nb}) == 1);
+  }
+  const auto bad = run_symhex({"interfaces", shared_data("presse_asm/presse_08.stl").string(), "--out", fresh_dir("p08").string()});
+  CHECK(bad.exit_code == 1);
+  CHECK_THAT(bad.err, Catch::Contains("presse_08") && Catch::Contains("non-manifold"));
 }

@@ -237,6 +237,8 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
       revolved += 2 * M_PI * 0.5 * (a.x + b.x) * norm(b - a);
     }
     chain.coverage_rad = revolved > 0 ? std::min(2 * M_PI, 2 * M_PI * area / revolved) : 2 * M_PI;
+    chain.partial = static_cast<std::size_t>(face) < input.face_partial.size() ? input.face_partial[face] != 0
+                                                                              : chain.coverage_rad < 0.9 * 2 * M_PI;
     if (chain.points.size() >= 2) chains.push_back(std::move(chain));
   }
   return chains;

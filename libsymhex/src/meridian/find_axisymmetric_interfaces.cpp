@@ -34,11 +34,13 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
                                                                 const Tolerance& tolerance) {
   const double tol = tolerance.contact_abs();
   std::map<std::pair<std::int32_t, std::int32_t>, double> face_length, face_coverage;
+  std::map<std::pair<std::int32_t, std::int32_t>, bool> face_partial;
   for (const auto& c : chains) {
     double len = 0;
     for (std::size_t i = 0; i + 1 < c.points.size(); ++i) len += norm(c.points[i + 1] - c.points[i]);
     face_length[{c.component, c.face}] += len;
     face_coverage.emplace(std::make_pair(c.component, c.face), c.coverage_rad);
+    face_partial.emplace(std::make_pair(c.component, c.face), c.partial);
   }
   std::map<std::array<std::int32_t, 4>, AxisymmetricInterface> found;
   for (std::size_t i = 0; i < profiles.size(); ++i) {
@@ -82,7 +84,12 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
             const Vec2 P = A.a + da * ta, Q = A.a + da * tbb;
             const double d1 = point_segment_distance(P, B.a, B.b), d2 = point_segment_distance(Q, B.a, B.b);
             if (std::max(d1, d2) > tol) continue;
+            // Two partial faces may share an (r, z) image at different angles: whether they
+            // touch is a 3D question (the interfaces stage), not the meridian's.
+            const bool pa = face_partial[{A.component, A.face}], pb = face_partial[{B.component, B.face}];
+            if (pa && pb) continue;
             if (dot(da, B.b - B.a) > 0) {
+              if (pa || pb) continue;  // a partial face beside a full one on the same side: a 3D matter too
               std::ostringstream msg;
               msg << "components '" << names[A.component] << "' and '" << names[B.component]
                   << "' overlap: their profiles run along each other with material on the same side near (r, z) = ("
@@ -110,10 +117,8 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
     const bool full_a = std::abs(f.length - la) <= slack, full_b = std::abs(f.length - lb) <= slack;
     f.match = full_a && full_b ? InterfaceMatch::kExactMatch : (full_a || full_b ? InterfaceMatch::kEngulfed : InterfaceMatch::kOverlap);
     f.exact = f.max_deviation_abs <= 4 * tolerance.floor_abs();
-    const bool pa = face_coverage[{f.components[0], f.faces[0]}] < 0.9 * 2 * M_PI;
-    const bool pb = face_coverage[{f.components[1], f.faces[1]}] < 0.9 * 2 * M_PI;
-    f.kind = pa && pb ? "pseudo-axisymmetric-pseudo-axisymmetric"
-                      : (pa || pb ? "axisymmetric-pseudo-axisymmetric" : "axisymmetric-axisymmetric");
+    const bool pa = face_partial[{f.components[0], f.faces[0]}], pb = face_partial[{f.components[1], f.faces[1]}];
+    f.kind = pa || pb ? "axisymmetric-pseudo-axisymmetric" : "axisymmetric-axisymmetric";
     out.push_back(std::move(f));
   }
   return out;

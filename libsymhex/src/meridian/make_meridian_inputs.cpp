@@ -13,6 +13,9 @@ std::vector<MeridianComponentInput> make_meridian_inputs(const ClassifyResult& c
       int order = revolution ? 0 : 1;
       if (f.group >= 0 && f.group < static_cast<int>(cs.groups.size())) order = cs.groups[f.group].order;
       in.face_order.push_back(order);
+      // Partial: a face of revolution that does not cover every angle θ (a pseudo-axisymmetric
+      // face with holes still covers every angle and can touch another face all round).
+      in.face_partial.push_back(revolution && !f.full_extent ? 1 : 0);
     }
     inputs.push_back(std::move(in));
   }

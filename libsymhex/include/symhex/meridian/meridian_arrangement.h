@@ -30,6 +30,9 @@ struct MeridianComponentInput {
   std::vector<std::int32_t> triangle_face;   ///< face id per triangle (0..faces-1)
   std::vector<MeridianFaceRole> face_role;   ///< role per face
   std::vector<std::int32_t> face_order;      ///< cyclic order per face (0 axisymmetric); optional
+  /// Per face, 1 when it is pseudo-axisymmetric (it does not cover every angle θ); optional
+  /// (without it, a face covering less than 90 % of the turn by area is taken as partial).
+  std::vector<std::uint8_t> face_partial;
 };
 
 /// Makes the input for a component all of whose faces are taken as surfaces of revolution,
@@ -51,6 +54,7 @@ struct ProfileChain {
   double coverage_rad = 0;        ///< angular coverage: 2π · face area / revolved chain area
   double tolerance_abs = 0;       ///< local tolerance the chain was simplified with
   double face_area = 0;           ///< area of the face's triangles
+  bool partial = false;           ///< pseudo-axisymmetric: covers only part of the turn
 };
 
 /// The closed (r, z) outline of a component, made of its chains (and segments on r = 0).
@@ -94,7 +98,7 @@ struct AxisymmetricInterface {
   InterfaceMatch match = InterfaceMatch::kOverlap;
   bool exact = false;                         ///< coincident within the floor tolerance
   double max_deviation_abs = 0;               ///< largest distance between the two sides
-  std::string kind;                           ///< "axisymmetric-axisymmetric" or with "pseudo-axisymmetric"
+  std::string kind;                           ///< "axisymmetric-axisymmetric" or "axisymmetric-pseudo-axisymmetric"
 };
 
 /// One edge of the planar arrangement with the faces that lie along it.
