@@ -141,20 +141,24 @@ TEST_CASE("symhex baseline on a self-intersecting component: exit 1, one clear l
   CHECK(v.exit_code == 1);
 }
 
-TEST_CASE("symhex baseline survives a TetGen abort (engine5): exit 1 naming the component", "[baseline][cli][slow]") {
-  // TetGen 1.5.0 hits `Assertion 0` in refineregion on one of engine5's components at the
-  // default size; the forked child turns that into a GeometryError.
+TEST_CASE("symhex baseline on engine5, which TetGen rejects: exit 1, one line naming the component",
+          "[baseline][cli][slow]") {
+  // TetGen 1.5.0 gives up on engine5 at the default size: with one version of the model an
+  // `Assertion 0` abort in refineregion (the forked child turns it into "TetGen crashed"),
+  // with the current one code 4 (very small input feature) on 'casing'.
   const auto dir = fresh_dir("baseline_engine5");
   const RunResult r = run_symhex({"baseline", bundled_example("engine5.obj").string(), "--quiet", "--out",
                                   (dir / "out").string()});
   INFO(r.err);
   if (r.exit_code == 0) {
-    WARN("TetGen no longer aborts on engine5: this test has lost its case");
+    WARN("TetGen no longer rejects engine5: this test has lost its case");
   } else {
     CHECK(r.exit_code == 1);
-    CHECK(r.err.find("TetGen crashed on component '") != std::string::npos);
-    CHECK(r.err.find("Assertion") != std::string::npos);
+    const bool crashed = r.err.find("TetGen crashed on component '") != std::string::npos;
+    const bool failed = r.err.find("TetGen failed on component '") != std::string::npos;
+    CHECK((crashed || failed));
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.out.empty());
     CHECK(!std::filesystem::exists(dir / "out" / "report.json"));
   }
 }
