@@ -18,7 +18,7 @@ ComponentSymmetry classify_one(const TriangleMesh& m, const ClassifyOptions& o =
 // Rim and bore facets must be circles (< Δθ_max) for the intended order: 97 / 211 facets.
 }  // namespace
 
-TEST_CASE("flanges with n bolt holes: order n, coarser and finer", "[classify][fixtures]") {
+TEST_CASE("flanges with n bolt holes: order n coarser and finer", "[classify][fixtures]") {
   for (int n : {2, 3, 5, 7, 10, 16, 36, 64}) {
     for (auto [rim, hole] : {std::pair<int, int>{97, 12}, std::pair<int, int>{211, 24}}) {
       const models::Fixture f = models::make_flange(n, rim, hole);
@@ -33,7 +33,7 @@ TEST_CASE("flanges with n bolt holes: order n, coarser and finer", "[classify][f
   }
 }
 
-TEST_CASE("single port, incomplete pattern, dowel hole: order 1, reported", "[classify][fixtures]") {
+TEST_CASE("single port / incomplete pattern / dowel hole: order 1 and reported", "[classify][fixtures]") {
   CHECK(classify_one(models::make_single_port_flange(97, 16).mesh).order == 1);
   const ComponentSymmetry miss = classify_one(models::make_flange_missing_hole(8, 3, 97, 16).mesh);
   CHECK(miss.order == 1);

@@ -38,7 +38,7 @@ const Axis kZ{{0, 0, 0}, {0, 0, 1}};
 
 }  // namespace
 
-TEST_CASE("a revolved profile is axisymmetric: every face axisymmetric, order 0", "[classify]") {
+TEST_CASE("a revolved profile is axisymmetric: every face axisymmetric and order 0", "[classify]") {
   // Stepped shaft with a bore: cylinders, annuli and a cone.
   const std::vector<Vec2> profile = {{5, 0}, {20, 0}, {20, 10}, {12, 14}, {12, 30}, {5, 30}};
   for (int seg : {24, 90, 181}) {
@@ -81,7 +81,7 @@ TEST_CASE("a 6-facet cylinder is a hexagonal prism: delta_theta_max decides", "[
   }
 }
 
-TEST_CASE("star prisms: the order of n lobes, whatever the tessellation", "[classify]") {
+TEST_CASE("star prisms: the order of n lobes whatever the tessellation", "[classify]") {
   for (int n : {2, 3, 5, 7, 10, 16, 36, 64}) {
     // Facet counts not divisible by n, coarser and finer: instances tessellated differently.
     for (int per : {9, 23}) {
@@ -102,7 +102,7 @@ TEST_CASE("star prisms: the order of n lobes, whatever the tessellation", "[clas
   }
 }
 
-TEST_CASE("a component with no symmetry about the given axis is reported, never an error", "[classify]") {
+TEST_CASE("a component with no symmetry about the given axis is reported and never an error", "[classify]") {
   const TriangleMesh cyl = models::revolve_profile({{0, 0}, {10, 0}, {10, 20}, {0, 20}}, 64);
   const Axis off{{25, 3, 0}, {0, 0, 1}};
   const ClassifyResult r = classify_assembly(one(cyl), off);
@@ -119,7 +119,7 @@ TEST_CASE("a component with no symmetry about the given axis is reported, never 
   CHECK(area_by_class(r2.components[0]).count(SymmetryClass::kAxisymmetric) == 0);
 }
 
-TEST_CASE("a tilted axis far from the origin, with float32 noise: same classes and orders", "[classify]") {
+TEST_CASE("a tilted axis far from the origin with float32 noise: same classes and orders", "[classify]") {
   const TriangleMesh star = make_star_prism(7, 7 * 13 + 3, 40, 4, 10);
   const TriangleMesh ring = models::revolve_profile({{45, 2}, {60, 2}, {60, 8}, {45, 8}}, 120);
   Assembly base;
@@ -144,7 +144,7 @@ TEST_CASE("a tilted axis far from the origin, with float32 noise: same classes a
 // Known failure (optimisation-dependent): with float32 noise at 1.4e5 from the origin the
 // ring's own RANSAC fit explains only a third of its facets, and the star's (inertia) axis can
 // win: off by 28 units in the -O3 build, 0.015 in an -O1 build of the same fixture.
-TEST_CASE("a tilted axis far from the origin, with float32 noise: detected", "[classify][!mayfail]") {
+TEST_CASE("a tilted axis far from the origin with float32 noise: detected", "[classify][!mayfail]") {
   const TriangleMesh star = make_star_prism(7, 7 * 13 + 3, 40, 4, 10);
   const TriangleMesh ring = models::revolve_profile({{45, 2}, {60, 2}, {60, 8}, {45, 8}}, 120);
   const RigidMotion mo = make_motion({0.3, -0.8, 0.5}, 1.1, {1.2e5, -3.4e4, 7.7e4});

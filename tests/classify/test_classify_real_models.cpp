@@ -133,7 +133,7 @@ TEST_CASE("real models: presse_asm parts about the central axis", "[classify][re
 
 // Known failure: PROVENANCE calls presse 10, 13, 16 axisymmetric; found 1, 1, 2 (small
 // features or coarse facets found non-axisymmetric at the default Δθ_max).
-TEST_CASE("real models: presse_asm parts 10, 13, 16 axisymmetric", "[classify][real][slow][!mayfail]") {
+TEST_CASE("real models: presse_asm parts 10 13 16 axisymmetric", "[classify][real][slow][!mayfail]") {
   std::string files;
   for (int i : {10, 13, 16}) {
     char name[64];
@@ -144,7 +144,7 @@ TEST_CASE("real models: presse_asm parts 10, 13, 16 axisymmetric", "[classify][r
   for (const ComponentSymmetry& cs : r.components) CHECK(cs.order == 0);
 }
 
-TEST_CASE("real models: occt_motor has several axes, a clear error naming components", "[classify][real][slow]") {
+TEST_CASE("real models: occt_motor has several axes and a clear error naming components", "[classify][real][slow]") {
   std::string files;
   for (int i = 1; i <= 17; ++i) {
     char name[64];

@@ -65,7 +65,7 @@ TEST_CASE("symhex detect writes report.json and a classified.vtp ParaView reads"
   CHECK(py.out.find("'2'") != std::string::npos);  // cyclic star walls
 }
 
-TEST_CASE("symhex detect: several axes exit 1 naming components; bad options exit 2", "[classify][cli]") {
+TEST_CASE("symhex detect: several axes exit 1 naming components and bad options exit 2", "[classify][cli]") {
   const auto dir = fresh_dir("detect_axes");
   const std::string input = (dir / "two_axes.obj").string();
   const RigidMotion tilt = make_motion({0, 1, 0}, M_PI / 2, {100, 0, 0});
