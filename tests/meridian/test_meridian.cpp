@@ -104,3 +104,37 @@ TEST_CASE("a chamfered and filleted profile keeps its corners", "[meridian]") {
   // tessellated with 11.25 degree steps, far above the chord tolerance).
   CHECK(m.profiles[0].loops[0].size() == prof.size());
 }
+
+TEST_CASE("corners along a profile are classified end, side and corner", "[meridian]") {
+  // An L-shaped ring: five convex corners (end, 90°) and one re-entrant corner (270°).
+  Assembly a;
+  a.components.push_back(comp("l", {{10, 0}, {30, 0}, {30, 5}, {15, 5}, {15, 20}, {10, 20}}, 180));
+  const auto m = build(a);
+  const auto& p = m.profiles[0];
+  REQUIRE(p.complete);
+  int ends = 0, corners = 0;
+  for (std::size_t i = 0; i < p.loops[0].size(); ++i) {
+    ends += p.corner_types[0][i] == CornerType::kEnd;
+    if (p.corner_types[0][i] == CornerType::kCorner) {
+      ++corners;
+      CHECK(p.loops[0][i].x == Approx(15));
+      CHECK(p.loops[0][i].y == Approx(5));
+      CHECK(p.corner_angles[0][i] == Approx(1.5 * M_PI));
+    }
+  }
+  CHECK(ends == 5);
+  CHECK(corners == 1);
+}
+
+TEST_CASE("an overlapping contact is told from engulfed and exact-match ones", "[meridian]") {
+  // Two rings side by side whose shared cylinder r = 20 runs z in [0, 10] for one and [5, 15]
+  // for the other: the contact z in [5, 10] leaves each face beyond the other.
+  Assembly a;
+  a.components.push_back(comp("inner", {{10, 0}, {20, 0}, {20, 10}, {10, 10}}, 180));
+  a.components.push_back(comp("outer", {{20, 5}, {30, 5}, {30, 15}, {20, 15}}, 120));
+  const auto m = build(a);
+  REQUIRE(m.interfaces.size() == 1);
+  CHECK(m.interfaces[0].match == InterfaceMatch::kOverlap);
+  CHECK(m.interfaces[0].length == Approx(5).epsilon(1e-12));
+  CHECK(m.interfaces[0].area == Approx(2 * M_PI * 20 * 5).epsilon(5e-3));
+}

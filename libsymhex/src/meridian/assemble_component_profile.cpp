@@ -169,6 +169,21 @@ ComponentProfile assemble_component_profile(const std::vector<ProfileChain>& all
       F = std::move(rf);
     }
   }
+  // Corner classification: the interior angle on the material side (left of the loop).
+  for (const auto& L : prof.loops) {
+    std::vector<double> angles;
+    std::vector<CornerType> types;
+    for (std::size_t i = 0; i < L.size(); ++i) {
+      const Vec2 in = L[i] - L[(i + L.size() - 1) % L.size()], out = L[(i + 1) % L.size()] - L[i];
+      const double turn = std::atan2(cross(in, out), dot(in, out));  // left turn > 0
+      const double alpha = M_PI - turn;
+      angles.push_back(alpha);
+      const double k = std::round(alpha / (M_PI / 2));  // 1 end, 2 side, 3 corner, 4 reversal
+      types.push_back(k <= 1 ? CornerType::kEnd : k == 2 ? CornerType::kSide : k == 3 ? CornerType::kCorner : CornerType::kReversal);
+    }
+    prof.corner_angles.push_back(std::move(angles));
+    prof.corner_types.push_back(std::move(types));
+  }
   double moment = 0;
   for (const auto& L : prof.loops) moment += first_moment_r(L);
   prof.revolved_volume = 2 * M_PI * moment;

@@ -38,6 +38,16 @@ const char* to_string(InterfaceMatch m) {
   return "?";
 }
 
+const char* to_string(CornerType t) {
+  switch (t) {
+    case CornerType::kEnd: return "end";
+    case CornerType::kSide: return "side";
+    case CornerType::kCorner: return "corner";
+    case CornerType::kReversal: return "reversal";
+  }
+  return "?";
+}
+
 MeridianComponentInput make_revolution_input(const TriangleMesh& mesh, double sharp_angle_rad) {
   MeridianComponentInput in;
   const auto nb = detail::build_triangle_neighbours(mesh);

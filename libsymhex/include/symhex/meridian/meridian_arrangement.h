@@ -57,6 +57,12 @@ struct ProfileChain {
   bool partial = false;           ///< pseudo-axisymmetric: covers only part of the turn
 };
 
+/// Corner types of a profile vertex by its interior angle α (material side), as in
+/// submapping (Whiteley et al. 1996): end α ≈ 90°, side α ≈ 180°, corner α ≈ 270°,
+/// reversal α ≈ 360°; the nearest type is taken.
+enum class CornerType : std::int32_t { kEnd = 1, kSide = 0, kCorner = -1, kReversal = -2 };
+const char* to_string(CornerType type);
+
 /// The closed (r, z) outline of a component, made of its chains (and segments on r = 0).
 struct ComponentProfile {
   std::int32_t component = -1;
@@ -66,6 +72,9 @@ struct ComponentProfile {
   /// For each loop, for each segment i (points[i] -> points[i+1]), the face it comes from
   /// (-1 for a closing segment on the axis r = 0).
   std::vector<std::vector<std::int32_t>> segment_faces;
+  /// For each loop, per vertex: interior angle (radians, material side) and its type.
+  std::vector<std::vector<double>> corner_angles;
+  std::vector<std::vector<CornerType>> corner_types;
   bool complete = false;          ///< every face is a face of revolution and the loops closed
   double revolved_volume = 0;     ///< Pappus volume of the loops (compare with the mesh volume)
   std::string problem;            ///< why the profile is not complete, if it is not
