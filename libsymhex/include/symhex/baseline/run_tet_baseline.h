@@ -88,7 +88,9 @@ std::string make_tetgen_switches(const BaselineOptions& options, double size_abs
 /// Throws UsageError for a bad size; InputError for an empty assembly or component;
 /// GeometryError naming the component and TetGen's reason when TetGen gives up
 /// (1 out of memory, 2 internal error, 3 self-intersection, 4 very small input feature,
-/// 5 two very close input facets, 10 input error); Error(kUsage) when built without TetGen.
+/// 5 two very close input facets, 10 input error) or crashes ("TetGen crashed on component
+/// '...' (signal 6, Aborted): ...Assertion..."); UsageError when built without TetGen;
+/// InternalError when fork/pipe fail.
 BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions& options = {});
 
 }  // namespace symhex
