@@ -13,19 +13,20 @@ namespace {
 
 int run_interfaces(const std::vector<std::string>& argv) {
   ArgSpec spec;
-  spec.with_value = {"out", "axis"};
+  spec.with_value = {"out", "axis", "delta-theta-max"};
   spec.flags = {"quiet"};
   spec.min_positional = 1;
   add_input_options(spec);
   const Args args = parse_args(argv, spec, "interfaces");
   std::optional<Axis> axis;
   if (axis_given(args)) axis = axis_from_args(args);
+  const ClassifyOptions classify_options = classify_options_from_args(args);
   OutputDir out(args.value("out"), args.positional);
   Timings timings;
   Progress progress(args.flags.count("quiet") > 0);
   LoadedInput input = timings.measure("read", [&] { return load_input(args); });
   const ClassifyResult cls = timings.measure("classify", [&] {
-    return classify_assembly(input.assembly, axis, {}, [&](const std::string& s, double f) { progress(s, f); });
+    return classify_assembly(input.assembly, axis, classify_options, [&](const std::string& s, double f) { progress(s, f); });
   });
   const MeridianArrangement m = timings.measure("meridian", [&] {
     return build_meridian_arrangement(input.assembly, cls.axis, make_meridian_inputs(cls));

@@ -53,7 +53,7 @@ void require_axisymmetric(const Assembly& assembly, const ClassifyResult& cls) {
 
 int run_mesh(const std::vector<std::string>& argv) {
   ArgSpec spec;
-  spec.with_value = {"out", "axis", "intent", "size", "format", "angle-divisions", "threads"};
+  spec.with_value = {"out", "axis", "delta-theta-max", "intent", "size", "format", "angle-divisions", "threads"};
   spec.flags = {"quiet", "require-complete", "no-check"};
   spec.min_positional = 1;
   add_input_options(spec);
@@ -63,6 +63,7 @@ int run_mesh(const std::vector<std::string>& argv) {
   const std::vector<std::string> formats = parse_formats(args.value("format", "vtu"));
   std::optional<Axis> axis;
   if (axis_given(args)) axis = axis_from_args(args);
+  const ClassifyOptions classify_options = classify_options_from_args(args);
   AxisymmetricMeshOptions options;
   options.size_abs = args.positive_number("size", 0.0);
   options.angle_divisions = args.positive_integer("angle-divisions", 0);
@@ -74,7 +75,7 @@ int run_mesh(const std::vector<std::string>& argv) {
   auto report_progress = [&](const std::string& s, double f) { progress(s, f); };
   LoadedInput input = timings.measure("read", [&] { return load_input(args); });
   const ClassifyResult cls = timings.measure("classify", [&] {
-    return classify_assembly(input.assembly, axis, {}, report_progress);
+    return classify_assembly(input.assembly, axis, classify_options, report_progress);
   });
   require_axisymmetric(input.assembly, cls);
   const MeridianArrangement m = timings.measure("meridian", [&] {

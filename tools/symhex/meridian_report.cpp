@@ -1,6 +1,16 @@
 #include "meridian_report.h"
 
+#include <cmath>
+
 namespace symhex::cli {
+
+ClassifyOptions classify_options_from_args(const Args& args) {
+  ClassifyOptions options;
+  options.delta_theta_max_rad = args.positive_number("delta-theta-max", options.delta_theta_max_rad * 180 / M_PI) * M_PI / 180;
+  if (options.delta_theta_max_rad >= M_PI)
+    throw UsageError("--delta-theta-max '" + args.value("delta-theta-max") + "': expected degrees below 180");
+  return options;
+}
 
 Json interfaces_json(const MeridianArrangement& m) {
   Json list = Json::array();

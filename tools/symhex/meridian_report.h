@@ -9,6 +9,9 @@
 
 namespace symhex::cli {
 
+/// ClassifyOptions from --delta-theta-max DEG (facets wider than this make a polygon, not a circle).
+ClassifyOptions classify_options_from_args(const Args& args);
+
 /// report.json `interfaces`: [{components, faces, area, class, order, exact, match, length, max_deviation}].
 Json interfaces_json(const MeridianArrangement& arrangement);
 /// report.json `meridian`: counts of the arrangement and each component's profile state.

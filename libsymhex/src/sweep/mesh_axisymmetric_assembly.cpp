@@ -248,7 +248,24 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
     in.regions[g.loop_region[l]].loops.push_back(refs);
   }
 
-  const QuadMeshResult qm = mesh_quad_regions(in);
+  QuadMeshResult qm = mesh_quad_regions(in);
+  {
+    // Keep only nodes used by a quad or a core's cut curve: every 2D node is revolved M times.
+    std::vector<char> used(qm.mesh.nodes.size(), 0);
+    for (const Quad& q : qm.mesh.quads)
+      for (auto v : q) used[v] = 1;
+    for (const auto& core : cores)
+      for (auto v : qm.curve_nodes[core.cut_curve]) used[v] = 1;
+    std::vector<std::uint32_t> remap(qm.mesh.nodes.size(), UINT32_MAX);
+    std::vector<Vec2> kept;
+    for (std::size_t i = 0; i < used.size(); ++i)
+      if (used[i]) { remap[i] = static_cast<std::uint32_t>(kept.size()); kept.push_back(qm.mesh.nodes[i]); }
+    qm.mesh.nodes = std::move(kept);
+    for (Quad& q : qm.mesh.quads)
+      for (auto& v : q) v = remap[v];
+    for (auto& c : qm.curve_nodes)
+      for (auto& v : c) v = v < remap.size() ? remap[v] : UINT32_MAX;
+  }
   res.profile = qm.mesh;
   for (const auto& rr : qm.regions) res.region_methods.push_back(rr.method);
   if (progress) progress("revolve", 0.3);
