@@ -204,3 +204,47 @@ TEST_CASE("bad sizes and empty inputs are rejected before TetGen runs", "[baseli
   empty_component.components.push_back({"empty", "", 0, {}});
   CHECK_THROWS_AS(run_tet_baseline(empty_component, o), InputError);
 }
+
+TEST_CASE("a TetGen abort (flat input: exactinit assertion) becomes a GeometryError", "[baseline]") {
+  REQUIRE(tet_baseline_available());
+  // Four coplanar points: TetGen 1.5.0 aborts on `Assertion maxz > 0` in exactinit. It runs
+  // in a forked child, so this process survives and reports it.
+  TriangleMesh flat;
+  flat.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  flat.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  Assembly a;
+  a.components.push_back({"flat", "", 0, flat});
+  BaselineOptions o;
+  o.size_abs = 0.3;
+  try {
+    run_tet_baseline(a, o);
+    FAIL("expected a GeometryError");
+  } catch (const GeometryError& e) {
+    const std::string what = e.what();
+    INFO(what);
+    CHECK(what.find("TetGen crashed on component 'flat'") != std::string::npos);
+    CHECK(what.find("Assertion") != std::string::npos);
+    CHECK(what.find('\n') == std::string::npos);
+  }
+}
+
+TEST_CASE("non-finite coordinates and bad vertex indices are InputErrors", "[baseline]") {
+  TriangleMesh m;
+  m.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  m.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  BaselineOptions o;
+  o.size_abs = 0.3;
+  Assembly bad_index;
+  bad_index.components.push_back({"t", "", 0, m});
+  bad_index.components[0].mesh.triangles[3][2] = 99;
+  CHECK_THROWS_WITH(run_tet_baseline(bad_index, o),
+                    Catch::Contains("component 't': triangle 3 references vertex 99, only 4 defined"));
+  Assembly nan;
+  nan.components.push_back({"t", "", 0, m});
+  nan.components[0].mesh.vertices[3].z = std::nan("");
+  CHECK_THROWS_AS(run_tet_baseline(nan, o), InputError);
+  // The valid tetrahedron meshes, volume 1/6.
+  Assembly good;
+  good.components.push_back({"t", "", 0, m});
+  CHECK(run_tet_baseline(good, o).volume == Approx(1.0 / 6.0).epsilon(1e-9));
+}

@@ -292,6 +292,14 @@ BaselineResult run_tet_baseline(const Assembly& assembly, const BaselineOptions&
                               (component.source.empty() ? "" : " (" + component.source + ")");
     if (component.mesh.triangles.empty() || component.mesh.vertices.size() < 4)
       throw InputError(where + " has no closed surface to mesh");
+    for (std::size_t v = 0; v < component.mesh.vertices.size(); ++v)
+      if (!is_finite(component.mesh.vertices[v]))
+        throw InputError(where + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+    for (std::size_t t = 0; t < component.mesh.triangles.size(); ++t)
+      for (std::uint32_t v : component.mesh.triangles[t])
+        if (v >= component.mesh.vertices.size())
+          throw InputError(where + ": triangle " + std::to_string(t) + " references vertex " + std::to_string(v) +
+                           ", only " + std::to_string(component.mesh.vertices.size()) + " defined");
 
     tetgenbehavior behavior;
     std::vector<char> switches(result.switches.begin(), result.switches.end());
