@@ -9,6 +9,8 @@
 #include "load_input.h"
 #include "symhex/classify/classify_assembly.h"
 #include "symhex/io/write_classified_vtp.h"
+#include "symhex/io/write_meridian_svg.h"
+#include "symhex/meridian/make_meridian_inputs.h"
 
 namespace symhex::cli {
 namespace {
@@ -90,6 +92,20 @@ int run_detect(const std::vector<std::string>& argv) {
                              [&](const std::string& stage, double f) { progress(stage, f); });
   });
   timings.measure("write", [&] { write_classified_vtp(out.path_for("classified.vtp"), input.assembly, result); });
+  // The meridian picture (DESIGN.md §3 step 3): what a user checks first.
+  // A meridian that cannot be built (interpenetrating parts) does not stop detection: it is
+  // reported as a warning, and `symhex interfaces` gives the error itself.
+  std::string meridian_problem;
+  try {
+    const MeridianArrangement meridian = timings.measure("meridian", [&] {
+      return build_meridian_arrangement(input.assembly, result.axis, make_meridian_inputs(result));
+    });
+    std::vector<std::string> names;
+    for (const auto& c : input.assembly.components) names.push_back(c.name);
+    out.write_text("meridian.svg", meridian_svg(meridian, names));
+  } catch (const GeometryError& e) {
+    meridian_problem = e.what();
+  }
 
   Json report;
   report["axis"] = {{"point", vec_json(result.axis.point)},
@@ -115,6 +131,8 @@ int run_detect(const std::vector<std::string>& argv) {
                           {"chord_factor", options.tolerance.chord_factor}};
   if (!input.repairs.empty()) report["repairs"] = input.repairs;
   report["files"] = Json::array({(out.dir() / "classified.vtp").string()});
+  if (meridian_problem.empty()) report["files"].push_back((out.dir() / "meridian.svg").string());
+  else report["warnings"] = Json::array({"meridian.svg not written: " + meridian_problem});
   report["timings"] = timings.to_json();
   out.write_json("report.json", report);
   out.commit();
