@@ -117,7 +117,8 @@ TEST_CASE("pump_topcover (axisymmetric, axis off the origin) is meshed and check
   // a circle (classify's borderline case); the axis is the hand-checked one of PROVENANCE.txt.
   const auto out = fresh_dir("topcover");
   const std::string in = shared_data("pump_topcover/pump_topcover.stl").string();
-  const auto r = run_symhex({"mesh", in, "--axis", "81.3,0,0,0,1,0", "--delta-theta-max", "50", "--size", "4",
+  // At --size 8 the dome is one or two cells thick and the profile is refined for quality.
+  const auto r = run_symhex({"mesh", in, "--axis", "81.3,0,0,0,1,0", "--delta-theta-max", "50", "--size", "8",
                              "--quiet", "--out", out.string()});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -129,9 +130,9 @@ TEST_CASE("pump_topcover (axisymmetric, axis off the origin) is meshed and check
   CHECK(c["overused_faces"].get<int>() == 0);
   CHECK(c["duplicate_nodes"].get<int>() == 0);
   CHECK(c["min_scaled_jacobian"].get<double>() >= 0.3);
-  // The issue's goal is 95 %; this mapped dome profile reaches about 93 % (noted on the issue).
-  CHECK(c["share_scaled_jacobian_ge_0_5"].get<double>() >= 0.9);
+  CHECK(c["share_scaled_jacobian_ge_0_5"].get<double>() >= 0.95);
   CHECK(std::abs(c["volume_deviation_rel"].get<double>()) <= 0.01);
+  CHECK(rep["mesh"]["profile_refinements"].get<int>() >= 1);
   // Boundary nodes within the input's own meridional chord error (about 1 model unit here).
   CHECK(c["max_boundary_distance"].get<double>() <= 1.0);
 }

@@ -123,6 +123,8 @@ int run_mesh(const std::vector<std::string>& argv) {
                     {"min_scaled_jacobian", run_check ? Json(c.min_scaled_jacobian) : Json(nullptr)},
                     {"mean_edge_length", run_check ? Json(c.mean_edge_length) : Json(nullptr)},
                     {"size", r.size_abs},
+                    {"requested_size", options.size_abs > 0 ? Json(options.size_abs) : Json(nullptr)},
+                    {"profile_refinements", r.profile_refinements},
                     {"angle_divisions", r.angle_divisions},
                     {"core_radius", r.core_radius_abs},
                     {"core_cells", r.core_cells},

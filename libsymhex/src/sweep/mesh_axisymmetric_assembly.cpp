@@ -8,6 +8,7 @@
 
 #include "symhex/core/error.h"
 #include "symhex/quadmesh/mesh_disc_ogrid.h"
+#include "symhex/quadmesh/measure_quad_quality.h"
 #include "symhex/quadmesh/mesh_quad_regions.h"
 #include "symhex/sweep/revolve_quad_mesh.h"
 
@@ -248,7 +249,23 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
     in.regions[g.loop_region[l]].loops.push_back(refs);
   }
 
+  // Hex quality is born in the profile: a revolved quad keeps its corner angles. When the
+  // profile misses the quality bounds (min scaled Jacobian 0.3, 95 % of quads at least 0.5),
+  // typically because a curved region is only one or two cells thick at this size, the
+  // profile is re-meshed finer, at most options.max_refinements times.
   QuadMeshResult qm = mesh_quad_regions(in);
+  for (int attempt = 0; attempt < options.max_refinements; ++attempt) {
+    const QuadQuality quality = measure_quad_quality(qm.mesh);
+    if (quality.min_scaled_jacobian >= options.min_scaled_jacobian &&
+        quality.share_ge_0_5 >= options.min_share_ge_0_5)
+      break;
+    in.size *= 0.75;
+    for (auto& region : in.regions)
+      if (region.size > 0) region.size *= 0.75;
+    qm = mesh_quad_regions(in);
+    res.profile_refinements = attempt + 1;
+  }
+  res.size_abs = in.size;
   {
     // Keep only nodes used by a quad or a core's cut curve: every 2D node is revolved M times.
     std::vector<char> used(qm.mesh.nodes.size(), 0);

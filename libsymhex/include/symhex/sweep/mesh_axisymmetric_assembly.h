@@ -31,6 +31,11 @@ struct AxisymmetricMeshOptions {
   /// A profile polyline is split into separate curves where it turns by more than this
   /// (so corners become curve ends the quad mesher can classify).
   double feature_angle_rad = 0.5236;
+  /// Quality bounds of the profile quads (and so of the revolved hexes); a profile missing
+  /// them is re-meshed with the size reduced by 0.75, at most max_refinements times.
+  double min_scaled_jacobian = 0.3;
+  double min_share_ge_0_5 = 0.95;
+  int max_refinements = 4;
 };
 
 struct AxisymmetricMeshResult {
@@ -41,7 +46,8 @@ struct AxisymmetricMeshResult {
   std::size_t core_cells = 0;
   std::size_t direct_quadrilaterals = 0;  ///< profile quads + one O-grid disc per core
   std::size_t direct_hexahedra = 0;       ///< hexes meshed directly (none: all revolved or swept)
-  double size_abs = 0;                 ///< H used
+  double size_abs = 0;                 ///< H used for the profile (after any refinement)
+  int profile_refinements = 0;         ///< times the profile was re-meshed finer for quality
   std::vector<std::string> region_methods;  ///< quad-mesh method per meshed region
 };
 
