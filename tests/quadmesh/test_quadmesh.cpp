@@ -299,4 +299,11 @@ TEST_CASE("acute corners: the bound min(0.3, 0.9 sin α_min) holds on a 15° wed
     check_quality(r, r.regions[0].min_corner_angle_rad);
     CHECK(relative_error(r.quality.area, polygon_area(s)) < 1e-9);
   }
+  // The 15° corner of the wedge is the one exempt corner (below asin(1/3) ≈ 19.5°); the
+  // triangle's corners (45°, 71.6°, 63.4°) are not exempt.
+  const QuadMeshResult wedge = mesh_polygon(shapes[0], {}, 0.1);
+  REQUIRE(wedge.regions[0].exempt_corners.size() == 1);
+  CHECK(wedge.regions[0].exempt_corners[0].x == 0.0);
+  CHECK(wedge.regions[0].exempt_corner_angles_rad[0] == Approx(a));
+  CHECK(mesh_polygon(shapes[1], {}, 0.1).regions[0].exempt_corners.empty());
 }

@@ -247,9 +247,14 @@ int run_quadmesh(const std::vector<std::string>& argv) {
   Json regions = Json::array();
   for (std::size_t r = 0; r < res.regions.size(); ++r) {
     const RegionMeshReport& rr = res.regions[r];
+    Json exempt = Json::array();
+    for (std::size_t k = 0; k < rr.exempt_corners.size(); ++k)
+      exempt.push_back({{"point", {rr.exempt_corners[k].x, rr.exempt_corners[k].y}},
+                        {"angle_deg", rr.exempt_corner_angles_rad[k] * 180 / kPi}});
     regions.push_back({{"name", rr.name}, {"label", input.regions[r].label}, {"method", rr.method},
                        {"quadrilaterals", rr.quads}, {"min_scaled_jacobian", rr.min_scaled_jacobian},
-                       {"min_corner_angle_deg", rr.min_corner_angle_rad * 180 / kPi}});
+                       {"min_corner_angle_deg", rr.min_corner_angle_rad * 180 / kPi},
+                       {"exempt_corners", exempt}});
   }
   qm["regions"] = regions;
   Json curves = Json::array();

@@ -143,6 +143,7 @@ struct RegionPlan {
   std::vector<int> dirs;             // per curve use of loop 0
   std::vector<int> loop_equations;   // indices into the interval constraints
   double alpha_min = kPi;
+  std::vector<std::pair<Vec2, double>> exempt;  // corners below the quality bound's reach
 };
 
 }  // namespace
@@ -242,7 +243,10 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
         const Vec2& b = geom[k];
         const Vec2& c = geom[(k + 1) % geom.size()];
         if (a == b || b == c) throw InputError(where + ": repeated point in loop " + std::to_string(l));
-        alpha_min = std::min(alpha_min, interior_angle(a, b, c));
+        const double alpha = interior_angle(a, b, c);
+        alpha_min = std::min(alpha_min, alpha);
+        // Below asin(1/3) the bound min(0.3, 0.9 sin α) drops under 0.3: such corners are exempt.
+        if (alpha < std::asin(1.0 / 3.0)) plans[r].exempt.push_back({b, alpha});
         segs.push_back({b, c, static_cast<int>(l)});
       }
     }
@@ -551,6 +555,10 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
     rep.quads = quads.size();
     rep.min_scaled_jacobian = best;
     rep.min_corner_angle_rad = plan.alpha_min;
+    for (const auto& [p, a] : plan.exempt) {
+      rep.exempt_corners.push_back(p);
+      rep.exempt_corner_angles_rad.push_back(a);
+    }
     res.regions.push_back(rep);
     res.mesh.quads.insert(res.mesh.quads.end(), quads.begin(), quads.end());
     res.mesh.region_ids.insert(res.mesh.region_ids.end(), quads.size(), rg.label);

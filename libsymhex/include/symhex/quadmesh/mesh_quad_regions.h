@@ -48,6 +48,10 @@ struct RegionMeshReport {
   std::size_t quads = 0;
   double min_scaled_jacobian = 0;
   double min_corner_angle_rad = 0; ///< smallest boundary corner angle α_min of the region
+  /// Boundary corners sharper than asin(1/3) ≈ 19.5°, where the quality bound
+  /// min(0.3, 0.9 sin α_min) falls below 0.3: the exempt corners, with their angles.
+  std::vector<Vec2> exempt_corners;
+  std::vector<double> exempt_corner_angles_rad;
 };
 
 struct QuadMeshResult {
