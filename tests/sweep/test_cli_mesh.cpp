@@ -136,3 +136,19 @@ TEST_CASE("pump_topcover (axisymmetric, axis off the origin) is meshed and check
   // Boundary nodes within the input's own meridional chord error (about 1 model unit here).
   CHECK(c["max_boundary_distance"].get<double>() <= 1.0);
 }
+
+TEST_CASE("hub_casing: the C10 pads make a footprint against the casing, no axisymmetric contact", "[meridian][cli]") {
+  // The pads' tips touch the casing bore: a 3D (axisymmetric-cyclic) contact, not a shared
+  // chain of two faces of revolution; the meridian shows the pads as a C10 footprint.
+  const auto out = fresh_dir("interfaces_hub_casing");
+  const auto r = run_symhex({"interfaces", bundled_example("hub_casing.obj").string(), "--quiet", "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Json rep = Json::parse(read_text(out / "report.json"));
+  CHECK(rep["interfaces"].empty());
+  REQUIRE(rep["meridian"]["footprints"].size() == 1);
+  CHECK(rep["meridian"]["footprints"][0]["order"] == 10);
+  CHECK(rep["meridian"]["footprints"][0]["component"] == 0);
+  CHECK(rep["meridian"]["material_regions"].get<int>() == 3);  // hub, pad footprint, casing
+  CHECK(rep["warnings"].size() == 1);
+}
