@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -26,6 +27,9 @@ TEST_CASE("symhex mesh meshes the bundled axisymmetric stack and checks it", "[s
   CHECK(rep["check"]["interface_quads"].get<int>() == 0);
   CHECK(rep["check"]["min_scaled_jacobian"].get<double>() >= 0.3);
   CHECK(std::abs(rep["check"]["volume_deviation_rel"].get<double>()) < 0.01);
+  // Boundary nodes lie on the true circles; the input is a 180-gon, so they are within its
+  // chord error R (1 - cos(π/180)) at the largest radius R = 60.
+  CHECK(rep["check"]["max_boundary_distance"].get<double>() <= 1.01 * 60 * (1 - std::cos(M_PI / 180)));
   CHECK(rep["interfaces"].size() == 2);
   for (const char* f : {"mesh.vtu", "mesh.msh", "mesh.inp", "meridian.svg"}) CHECK(std::filesystem::exists(out / f));
   // The written mesh passes the independent check command.
