@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "load_input.h"
+#include "meridian_report.h"
 #include "symhex/classify/classify_assembly.h"
 #include "symhex/io/write_classified_vtp.h"
 #include "symhex/io/write_meridian_svg.h"
@@ -76,10 +77,7 @@ int run_detect(const std::vector<std::string>& argv) {
   add_input_options(spec);
   const Args args = parse_args(argv, spec, "detect");
 
-  ClassifyOptions options;
-  options.delta_theta_max_rad = args.positive_number("delta-theta-max", 20.0) * M_PI / 180.0;
-  if (options.delta_theta_max_rad >= M_PI)
-    throw UsageError("--delta-theta-max '" + args.value("delta-theta-max") + "': expected degrees below 180");
+  const ClassifyOptions options = classify_options_from_args(args);
   std::optional<Axis> axis;
   if (axis_given(args)) axis = axis_from_args(args);
 
