@@ -3,6 +3,7 @@
 // an incomplete pattern, a dowel hole, blind and counterbored holes, rim slots, hub lugs.
 #include <catch2/catch.hpp>
 
+#include "classify_fixtures.h"
 #include "models/fixtures.h"
 #include "symhex/classify/classify_assembly.h"
 
@@ -50,13 +51,27 @@ TEST_CASE("blind and counterbored holes: order n", "[classify][fixtures]") {
   CHECK(classify_one(models::make_counterbored_holes(7, 97, 16, 6, 3).mesh).order == 7);
 }
 
-// Known failure: the boolean fixtures cut planar slot / lug faces into a faceted rim (97 or
-// 151 facets, not divisible by n), so their intersection curves differ per instance by up to
-// the rim's sagitta, while the planar faces carry only the floor tolerance: rim slots give
-// order 1, the C10 hub gives C5.
-TEST_CASE("rim slots and hub lugs (boolean fixtures): order n", "[classify][fixtures][!mayfail]") {
-  CHECK(classify_one(models::make_rim_slots(8, 151, 4, 8).mesh).order == 8);
-  CHECK(classify_one(models::make_hub_with_lugs(10, 97).mesh).order == 10);
+// The boolean fixtures cut planar slot / lug faces into a faceted rim (facet counts not
+// divisible by n), so their intersection curves differ per instance by up to the rim's
+// sagitta: the verification tolerance near a curved neighbour must carry that sagitta
+// (DESIGN.md §4). Coarser and finer rims, and under rigid motions with the axis moved along.
+TEST_CASE("rim slots and hub lugs (boolean fixtures): order n", "[classify][fixtures]") {
+  for (int rim : {97, 151, 233}) {
+    INFO("rim segments " << rim);
+    CHECK(classify_one(models::make_rim_slots(8, rim, 4, 8).mesh).order == 8);
+    CHECK(classify_one(models::make_hub_with_lugs(10, rim).mesh).order == 10);
+  }
+  const TriangleMesh slots = models::make_rim_slots(8, 151, 4, 8).mesh, lugs = models::make_hub_with_lugs(10, 97).mesh;
+  for (int trial = 0; trial < 2; ++trial) {
+    const test::RigidMotion mo = test::make_motion({0.3, -0.7 + trial, 0.5}, 1.1 + 2 * trial, {700.0 * trial - 300, 250, -900});
+    const Axis axis = test::move(kZ, mo);
+    INFO("trial " << trial);
+    for (auto [mesh, n] : {std::pair<const TriangleMesh*, int>{&slots, 8}, {&lugs, 10}}) {
+      Assembly a;
+      a.components.push_back({"part", "", 0, test::move(*mesh, mo)});
+      CHECK(classify_assembly(a, axis).components[0].order == n);
+    }
+  }
 }
 
 TEST_CASE("fixture hexagonal prism and plain ring", "[classify][fixtures]") {

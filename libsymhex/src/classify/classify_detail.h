@@ -26,6 +26,7 @@ struct ComponentGeometry {
   std::vector<double> r;             ///< centroid r
   std::vector<double> span_lo, span_hi;  ///< θ range of the triangle, relative to theta (span_hi - span_lo = Δθ_T; 2π around the axis)
   std::vector<double> local_tol;     ///< model units
+  std::vector<double> verify_tol;    ///< local_tol widened to the largest sagitta at the triangle's vertices (rotation checks)
   std::vector<double> min_edge;      ///< shortest edge, model units
   /// Neighbour across edge k = (v_k, v_{k+1}); -1 on a boundary or non-manifold edge.
   std::vector<std::array<std::int32_t, 3>> neighbour;

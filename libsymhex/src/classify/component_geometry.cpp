@@ -61,6 +61,7 @@ ComponentGeometry make_component_geometry(const TriangleMesh& mesh, const Cylind
   g.span_lo.resize(nt);
   g.span_hi.resize(nt);
   g.local_tol.resize(nt);
+  g.verify_tol.resize(nt);
   g.min_edge.resize(nt);
   g.neighbour.assign(nt, {-1, -1, -1});
   g.dihedral.assign(nt, {0.f, 0.f, 0.f});
@@ -148,6 +149,7 @@ ComponentGeometry make_component_geometry(const TriangleMesh& mesh, const Cylind
   // Local tolerance: max(floor, c · chord sagitta) from dihedral angles and widths across
   // smooth edges, and from the facet's own angular span on a circle.
   const double smooth_limit = std::max(options.sharp_angle_rad, options.delta_theta_max_rad) + 1e-9;
+  std::vector<double> sagitta(nt, 0.0);
   for (std::size_t t = 0; t < nt; ++t) {
     const auto& tri = mesh.triangles[t];
     double s = 0;
@@ -163,7 +165,24 @@ ComponentGeometry make_component_geometry(const TriangleMesh& mesh, const Cylind
       for (int k = 0; k < 3; ++k) rmax = std::max(rmax, g.vertex_cyl[tri[k]].r);
       s = std::max(s, rmax * (1 - std::cos(0.5 * sp)));
     }
+    sagitta[t] = s;
     g.local_tol[t] = tol.local(s);
+  }
+  // Verification tolerance. Where a flat face meets a faceted curved one (a planar slot wall cut into a faceted rim),
+  // the intersection curve follows the curved tessellation, so near it the flat face is only
+  // known to within the curved neighbour's sagitta (DESIGN.md §4: a coarse tessellation cuts
+  // into another by up to R(1 - cos(π/k))). Each triangle therefore takes the largest sagitta
+  // over the triangles sharing one of its vertices.
+  std::vector<double> vertex_sagitta(mesh.vertices.size(), 0.0);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      double& v = vertex_sagitta[canon[mesh.triangles[t][k]]];
+      v = std::max(v, sagitta[t]);
+    }
+  for (std::size_t t = 0; t < nt; ++t) {
+    double s = sagitta[t];
+    for (int k = 0; k < 3; ++k) s = std::max(s, vertex_sagitta[canon[mesh.triangles[t][k]]]);
+    g.verify_tol[t] = tol.local(s);
   }
   return g;
 }
@@ -219,7 +238,7 @@ RotationCheck check_rotation(const ComponentGeometry& a, const std::vector<std::
     const SurfaceDistance::Hit h = surface_b.closest(q);
     // A's vertices lie on the true surface, its centroid within its sagitta, B's facets within
     // theirs: the larger of two tolerances (each twice a sagitta) bounds the distance.
-    const double thr = std::max(a.local_tol[t], h.triangle >= 0 ? b.local_tol[static_cast<std::size_t>(h.triangle)] : 0.0);
+    const double thr = std::max(a.verify_tol[t], h.triangle >= 0 ? b.verify_tol[static_cast<std::size_t>(h.triangle)] : 0.0);
     const double ratio = thr > 0 ? h.distance / thr : (h.distance > 0 ? 1e300 : 0);
     ++rc.samples;
     if (ratio > 1) ++rc.above;
