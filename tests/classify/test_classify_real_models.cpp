@@ -82,30 +82,74 @@ TEST_CASE("real models: expected orders about the hand-checked axis and the dete
   }
 }
 
-// Known failure: the 9 blades are not matched (verification of the refined rotation fails at
-// the local tolerance), and the hub shows small C2/C3 groups plus 1% non-axisymmetric area
-// (order 1, not 0).
-TEST_CASE("real models: turbo3d blades are 9 congruent components on an axisymmetric hub",
-          "[classify][real][slow][!mayfail]") {
+namespace {
+Assembly read_turbo3d() {
   std::string files;
   for (int i = 1; i <= 11; ++i) {
     char name[64];
     std::snprintf(name, sizeof name, "turbo3d_impeller/t3d_impeller_%02d.stl", i);
     files += (i > 1 ? " " : "") + std::string(name);
   }
-  const Assembly a = read(files);
-  const ClassifyResult r = classify_assembly(a, make_axis({0, 0, 0}, {0, 1, 0}));
-  // Blades: components 1, 2, 4..10 (03 is a 12-triangle stray box, 11 the hub).
+  return read(files);
+}
+}  // namespace
+
+// The 9 blades (components 1, 2, 4..10; 03 is a 12-triangle stray box, 11 the hub) are
+// separate solids: placed only to within the contact tolerance (1e-3 L = 0.159 here), so that
+// is their verification threshold. MEASURED (independently, vertex-to-facet distances in
+// numpy): the best rotation about the given axis is up to 0.28 deg off a multiple of 40 deg
+// (blade 05 onto 01: 159.72 deg, 95th percentile 0.086, worst 0.17; at 160 deg worst 0.22),
+// and a free rigid fit leaves 0.03 worst, so the exported blades are not an exact C9 pattern
+// about this axis: the angles are checked to 0.5 deg. BORDERLINE: blades 07 and 08 onto 01
+// have worst 0.20 and 0.9% / 0.8% of their samples above the threshold (limit 1%).
+namespace {
+void check_turbo3d_blades(const Assembly& a, const Axis& axis) {
+  const ClassifyResult r = classify_assembly(a, axis);
   bool found = false;
   for (const CongruentSet& s : r.congruent) {
     if (s.members.size() != 9) continue;
     found = true;
-    std::vector<double> rot;
-    for (double x : s.rotations) rot.push_back(std::remainder(x, 2 * M_PI / 9));
-    for (double x : rot) CHECK(std::abs(x) < 2e-3);  // multiples of 40°
-    std::printf("[classify] turbo3d: 9 congruent blades, residual %.3g\n", s.residual_abs);
+    CHECK(s.members == std::vector<int>{0, 1, 3, 4, 5, 6, 7, 8, 9});
+    for (double x : s.rotations) CHECK(std::abs(std::remainder(x, 2 * M_PI / 9)) < 0.5 * M_PI / 180);
+    CHECK(s.residual_abs <= 10 * s.threshold_abs);
+    std::printf("[classify] turbo3d: 9 congruent blades, residual %.3g threshold %.3g\n", s.residual_abs, s.threshold_abs);
   }
   CHECK(found);
+}
+// A rotation by `angle` about +Y through the origin, then a shift.
+Assembly move_turbo3d(const Assembly& a, double angle, const Vec3& shift, Axis& axis) {
+  const double c = std::cos(angle), sn = std::sin(angle);
+  auto apply = [&](const Vec3& p) { return Vec3{c * p.x - sn * p.z + shift.x, p.y + shift.y, sn * p.x + c * p.z + shift.z}; };
+  Assembly moved = a;
+  for (Component& comp : moved.components)
+    for (Vec3& v : comp.mesh.vertices) v = apply(v);
+  axis = Axis{apply(axis.point), axis.direction};
+  return moved;
+}
+}  // namespace
+
+TEST_CASE("real models: turbo3d blades are 9 congruent components", "[classify][real][slow]") {
+  const Assembly a = read_turbo3d();
+  check_turbo3d_blades(a, make_axis({0, 0, 0}, {0, 1, 0}));
+  Axis axis = make_axis({0, 0, 0}, {0, 1, 0});
+  const Assembly shifted = move_turbo3d(a, 0, {1200, -340, 77}, axis);
+  check_turbo3d_blades(shifted, axis);
+}
+
+// Known failure: turning the assembly about its axis changes its axis-aligned bounding box,
+// so the contact tolerance (1e-3 of the box diagonal, symhex::Tolerance) drops from 0.159 to
+// 0.150, and the borderline blades 07 and 08 get 1.04% of samples above it (limit 1%).
+TEST_CASE("real models: turbo3d blades congruent after a turn about the axis", "[classify][real][slow][!mayfail]") {
+  Axis axis = make_axis({0, 0, 0}, {0, 1, 0});
+  check_turbo3d_blades(move_turbo3d(read_turbo3d(), 0.7, {1200, -340, 77}, axis), axis);
+}
+
+// Known failure: the hub's bore (r = 4) is an unstructured gmsh mesh of a cylinder whose
+// triangles span up to 25 deg > the default 20 deg, so they are polygon facets by the Δθ_max
+// rule, irregular ones (a C2 verifies); small faces at the blade roots (z 27..40, r 8..12)
+// give C2/C3 groups and non-axisymmetric faces: order 1, not 0.
+TEST_CASE("real models: turbo3d hub axisymmetric", "[classify][real][slow][!mayfail]") {
+  const ClassifyResult r = classify_assembly(read_turbo3d(), make_axis({0, 0, 0}, {0, 1, 0}));
   CHECK(r.components[10].order == 0);
 }
 

@@ -119,7 +119,7 @@ ClassifyResult classify_assembly(const Assembly& assembly, const std::optional<A
   if (options.find_congruent && nc >= 2) {
     std::vector<const detail::SurfaceDistance*> sp(nc);
     for (std::size_t c = 0; c < nc; ++c) sp[c] = surfaces[c].get();
-    res.congruent = detail::find_congruent_components(assembly, geometry, sp, frame, options);
+    res.congruent = detail::find_congruent_components(assembly, geometry, sp, frame, tol, options);
   }
   if (progress) progress("classify", 1.0);
   return res;

@@ -82,7 +82,7 @@ struct RotationCheck {
 };
 RotationCheck check_rotation(const ComponentGeometry& a, const std::vector<std::uint32_t>& samples, double angle,
                              const CylindricalFrame& frame, const ComponentGeometry& b, const SurfaceDistance& surface_b,
-                             double stop_ratio = -1);
+                             double stop_ratio = -1, double min_threshold_abs = 0);
 
 /// Up to `count` elements of `items`, evenly spread (deterministic).
 std::vector<std::uint32_t> pick_evenly(const std::vector<std::uint32_t>& items, std::size_t count);
@@ -90,11 +90,14 @@ std::vector<std::uint32_t> pick_evenly(const std::vector<std::uint32_t>& items, 
 /// In-place radix-2 FFT (size a power of two).
 void fft(std::vector<std::complex<double>>& a);
 
-/// Congruent components (rotations of one another about the axis).
+/// Congruent components (rotations of one another about the axis). Separate solids are
+/// placed only to within the contact tolerance (a gap or overlap below it is a contact), so
+/// the two-sided check of a whole component accepts max(local, tol.contact_abs()).
 std::vector<CongruentSet> find_congruent_components(const Assembly& assembly,
                                                     const std::vector<ComponentGeometry>& geometry,
                                                     const std::vector<const SurfaceDistance*>& surfaces,
-                                                    const CylindricalFrame& frame, const ClassifyOptions& options);
+                                                    const CylindricalFrame& frame, const Tolerance& tol,
+                                                    const ClassifyOptions& options);
 
 double wrap_angle(double a);  ///< into (-π, π]
 

@@ -231,14 +231,15 @@ void RotationCheck::merge(const RotationCheck& c) {
 
 RotationCheck check_rotation(const ComponentGeometry& a, const std::vector<std::uint32_t>& samples, double angle,
                              const CylindricalFrame& frame, const ComponentGeometry& b, const SurfaceDistance& surface_b,
-                             double stop_ratio) {
+                             double stop_ratio, double min_threshold_abs) {
   RotationCheck rc;
   for (std::uint32_t t : samples) {
     const Vec3 q = frame.rotate(a.centroid[t], angle);
     const SurfaceDistance::Hit h = surface_b.closest(q);
     // A's vertices lie on the true surface, its centroid within its sagitta, B's facets within
     // theirs: the larger of two tolerances (each twice a sagitta) bounds the distance.
-    const double thr = std::max(a.verify_tol[t], h.triangle >= 0 ? b.verify_tol[static_cast<std::size_t>(h.triangle)] : 0.0);
+    const double thr = std::max({a.verify_tol[t], h.triangle >= 0 ? b.verify_tol[static_cast<std::size_t>(h.triangle)] : 0.0,
+                                 min_threshold_abs});
     const double ratio = thr > 0 ? h.distance / thr : (h.distance > 0 ? 1e300 : 0);
     ++rc.samples;
     if (ratio > 1) ++rc.above;

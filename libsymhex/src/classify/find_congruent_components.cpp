@@ -1,6 +1,7 @@
 // Components that are rotations of one another about the axis (blades as separate solids,
 // a ring of bolts): matched by area, volume and (r, z) box, the angle from the first angular
-// moment of their area (refined), verified two-sided.
+// moment of their area (refined), verified two-sided at max(local tolerance, contact
+// tolerance): separate solids are placed only to within the contact tolerance.
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -31,7 +32,9 @@ double rms_distance(const ComponentGeometry& a, const std::vector<std::uint32_t>
 std::vector<CongruentSet> find_congruent_components(const Assembly& assembly,
                                                     const std::vector<ComponentGeometry>& geometry,
                                                     const std::vector<const SurfaceDistance*>& surfaces,
-                                                    const CylindricalFrame& frame, const ClassifyOptions& o) {
+                                                    const CylindricalFrame& frame, const Tolerance& tol,
+                                                    const ClassifyOptions& o) {
+  const double placement = tol.contact_abs();
   const std::size_t nc = geometry.size();
   std::vector<Signature> sig(nc);
   for (std::size_t c = 0; c < nc; ++c) {
@@ -89,15 +92,16 @@ std::vector<CongruentSet> find_congruent_components(const Assembly& assembly,
       std::vector<std::uint32_t> all_j;
       for (std::uint32_t t = 0; t < geometry[j].size(); ++t)
         if (geometry[j].area[t] > 0) all_j.push_back(t);
-      RotationCheck rc = check_rotation(geometry[i], samples_i, phi, frame, geometry[j], *surfaces[j], o.outlier_factor);
+      RotationCheck rc =
+          check_rotation(geometry[i], samples_i, phi, frame, geometry[j], *surfaces[j], o.outlier_factor, placement);
       if (!rc.passed(o)) continue;
       rc.merge(check_rotation(geometry[j], pick_evenly(all_j, 2000), -phi, frame, geometry[i], *surfaces[i],
-                              o.outlier_factor));
+                              o.outlier_factor, placement));
       if (!rc.passed(o)) continue;
       owner[j] = static_cast<int>(i);
       set.members.push_back(static_cast<int>(j));
       set.rotations.push_back(wrap_angle(phi));
-      set.residual_abs = std::max(set.residual_abs, rc.worst_abs);
+      if (rc.worst_abs > set.residual_abs) set.residual_abs = rc.worst_abs, set.threshold_abs = rc.worst_threshold;
     }
     if (set.members.size() >= 2) {
       owner[i] = static_cast<int>(i);

@@ -82,6 +82,7 @@ struct CongruentSet {
   std::vector<int> members;             ///< component indices, master first
   std::vector<double> rotations;        ///< rotation (radians, about the axis) mapping the master onto each member
   double residual_abs = 0;              ///< worst two-sided distance found
+  double threshold_abs = 0;             ///< the tolerance there: max(local, contact tolerance), model units
 };
 
 /// The whole result.
