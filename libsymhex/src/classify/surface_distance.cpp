@@ -5,6 +5,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace symhex::detail {
@@ -35,7 +36,18 @@ SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) : impl_(std::make_uni
   for (const auto& t : mesh.triangles) impl_->triangles.emplace_back(pt(t[0]), pt(t[1]), pt(t[2]));
   impl_->tree.insert(impl_->triangles.cbegin(), impl_->triangles.cend());
   impl_->tree.build();
-  impl_->tree.accelerate_distance_queries();
+  // Hints for the distance queries: a kd-tree over a spread subset of the triangles (every
+  // triangle's would cost as much as the tree itself on large meshes; any surface point is
+  // a valid hint, a nearby one only makes the query prune sooner).
+  constexpr std::size_t kMaxHints = 16384;
+  const std::size_t n = impl_->triangles.size(), stride = std::max<std::size_t>(1, n / kMaxHints);
+  std::vector<Tree::Point_and_primitive_id> hints;
+  hints.reserve(n / stride + 1);
+  for (std::size_t i = 0; i < n; i += stride) {
+    const Iterator it = impl_->triangles.cbegin() + static_cast<std::ptrdiff_t>(i);
+    hints.emplace_back(CGAL::centroid(*it), it);
+  }
+  impl_->tree.accelerate_distance_queries(hints.cbegin(), hints.cend());
 }
 
 SurfaceDistance::~SurfaceDistance() = default;
