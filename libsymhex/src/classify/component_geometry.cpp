@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
 
 #include "classify/classify_detail.h"
 
@@ -19,27 +18,34 @@ namespace {
 // Vertices with bit-identical coordinates are one vertex for adjacency (an unwelded soup
 // still gets its edges).
 std::vector<std::uint32_t> canonical_vertices(const TriangleMesh& mesh) {
-  struct Key {
-    std::uint64_t a, b, c;
-    bool operator==(const Key& o) const { return a == o.a && b == o.b && c == o.c; }
-  };
-  struct Hash {
-    std::size_t operator()(const Key& k) const {
-      return std::hash<std::uint64_t>()(k.a * 0x9E3779B97F4A7C15ull ^ (k.b + 0x632BE59BD9B4E019ull) * 31 ^ k.c);
-    }
-  };
   auto bits = [](double v) {
     if (v == 0) v = 0;  // -0 equals +0
     std::uint64_t u;
     std::memcpy(&u, &v, sizeof u);
     return u;
   };
-  std::unordered_map<Key, std::uint32_t, Hash> seen;
-  seen.reserve(mesh.vertices.size() * 2);
-  std::vector<std::uint32_t> canon(mesh.vertices.size());
+  struct Key {
+    std::uint64_t a, b, c;
+    std::uint32_t index;
+  };
+  std::vector<Key> keys(mesh.vertices.size());
   for (std::uint32_t i = 0; i < mesh.vertices.size(); ++i) {
     const Vec3& v = mesh.vertices[i];
-    canon[i] = seen.emplace(Key{bits(v.x), bits(v.y), bits(v.z)}, i).first->second;
+    keys[i] = {bits(v.x), bits(v.y), bits(v.z), i};
+  }
+  // Sorted by coordinates, then index: each run's first is its smallest index.
+  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
+    if (x.a != y.a) return x.a < y.a;
+    if (x.b != y.b) return x.b < y.b;
+    if (x.c != y.c) return x.c < y.c;
+    return x.index < y.index;
+  });
+  std::vector<std::uint32_t> canon(mesh.vertices.size());
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j].a == keys[i].a && keys[j].b == keys[i].b && keys[j].c == keys[i].c)
+      canon[keys[j++].index] = keys[i].index;
+    i = j;
   }
   return canon;
 }
@@ -52,7 +58,12 @@ ComponentGeometry make_component_geometry(const TriangleMesh& mesh, const Cylind
   g.mesh = &mesh;
   const std::size_t nt = mesh.triangles.size();
   g.vertex_cyl.resize(mesh.vertices.size());
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) g.vertex_cyl[i] = frame.to_cylindrical(mesh.vertices[i]);
+  // Each vertex's position in the plane ⟂ axis, once (not per incident triangle).
+  std::vector<std::array<double, 2>> vertex_xy(mesh.vertices.size());
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Cylindrical& v = g.vertex_cyl[i] = frame.to_cylindrical(mesh.vertices[i]);
+    vertex_xy[i] = {v.r * std::cos(v.theta), v.r * std::sin(v.theta)};
+  }
   g.normal.resize(nt);
   g.centroid.resize(nt);
   g.area.resize(nt);
@@ -84,9 +95,8 @@ ComponentGeometry make_component_geometry(const TriangleMesh& mesh, const Cylind
     // Does the triangle's projection contain the axis? Then it spans every angle.
     double px[3], py[3];
     for (int k = 0; k < 3; ++k) {
-      const Cylindrical& v = g.vertex_cyl[tri[k]];
-      px[k] = v.r * std::cos(v.theta);
-      py[k] = v.r * std::sin(v.theta);
+      px[k] = vertex_xy[tri[k]][0];
+      py[k] = vertex_xy[tri[k]][1];
     }
     const double s0 = px[0] * py[1] - px[1] * py[0], s1 = px[1] * py[2] - px[2] * py[1],
                  s2 = px[2] * py[0] - px[0] * py[2];
