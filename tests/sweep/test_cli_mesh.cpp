@@ -121,7 +121,8 @@ TEST_CASE("pump_topcover (axisymmetric, axis off the origin) is meshed and check
   // a circle (classify's borderline case); the axis is the hand-checked one of PROVENANCE.txt.
   const auto out = fresh_dir("topcover");
   const std::string in = shared_data("pump_topcover/pump_topcover.stl").string();
-  // At --size 8 the dome is one or two cells thick and the profile is refined for quality.
+  // At --size 8 the dome is one or two cells thick: the mapped profile misses the quality
+  // bounds and the free mesher's profile is kept.
   const auto r = run_symhex({"mesh", in, "--axis", "81.3,0,0,0,1,0", "--delta-theta-max", "50", "--size", "8",
                              "--quiet", "--out", out.string()});
   INFO(r.err);
@@ -136,7 +137,7 @@ TEST_CASE("pump_topcover (axisymmetric, axis off the origin) is meshed and check
   CHECK(c["min_scaled_jacobian"].get<double>() >= 0.3);
   CHECK(c["share_scaled_jacobian_ge_0_5"].get<double>() >= 0.95);
   CHECK(std::abs(c["volume_deviation_rel"].get<double>()) <= 0.01);
-  CHECK(rep["mesh"]["profile_refinements"].get<int>() >= 1);
+  CHECK(rep["mesh"]["region_methods"][0] == "free");
   // Boundary nodes within the input's own meridional chord error (about 1 model unit here).
   CHECK(c["max_boundary_distance"].get<double>() <= 1.0);
 }

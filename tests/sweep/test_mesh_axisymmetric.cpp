@@ -99,3 +99,45 @@ TEST_CASE("a ring away from the axis needs no core", "[sweep]") {
   CHECK(c.open_boundary_edges == 0);
   CHECK(c.min_scaled_jacobian >= 0.3);
 }
+
+TEST_CASE("a cavity close to the axis keeps the core below it", "[sweep]") {
+  // A solid cylinder r = 10 with an internal ring-shaped void r in [1, 2], z in [4, 6]: one
+  // component with two shells; the region touching the axis has a hole, so r_core < 1.
+  Assembly a;
+  TriangleMesh outer = models::revolve_profile({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, 120);
+  const TriangleMesh inner = models::revolve_profile({{1, 4}, {1, 6}, {2, 6}, {2, 4}}, 120);  // clockwise: inward
+  const auto base = static_cast<std::uint32_t>(outer.vertices.size());
+  outer.vertices.insert(outer.vertices.end(), inner.vertices.begin(), inner.vertices.end());
+  for (auto t : inner.triangles) outer.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  a.components.push_back(Component{"hollow", "", 0, outer});
+  const auto r = mesh(a, 0.8);
+  CHECK(r.core_radius_abs < 1.0);
+  const CheckResult c = check_hex_mesh(r.mesh);
+  CHECK(c.inverted == 0);
+  CHECK(c.overused_faces == 0);
+  CHECK(c.open_boundary_edges == 0);
+  CHECK(c.volume == Approx(a.components[0].mesh.volume()).epsilon(0.01));
+}
+
+TEST_CASE("a shim thinner than the contact tolerance is neither an overlap nor collapsed away", "[meridian]") {
+  Assembly a;
+  a.components.push_back(comp("block", {{20, 0}, {100, 0}, {100, 100}, {20, 100}}, 180));
+  a.components.push_back(comp("shim", {{20, 100}, {100, 100}, {100, 100.1}, {20, 100.1}}, 180));
+  std::vector<MeridianComponentInput> in;
+  for (const auto& c : a.components) in.push_back(make_revolution_input(c.mesh));
+  CHECK_NOTHROW(build_meridian_arrangement(a, Axis{}, in));
+}
+
+TEST_CASE("a torus-like component is reported as not meshable yet, not meshed wrongly", "[sweep]") {
+  std::vector<Vec2> ring;
+  for (int k = 0; k < 24; ++k) ring.push_back({30 + 5 * std::cos(2 * M_PI * k / 24), 5 * std::sin(2 * M_PI * k / 24)});
+  Assembly a;
+  a.components.push_back(comp("o_ring", ring, 120));
+  std::vector<MeridianComponentInput> in;
+  for (const auto& c : a.components) in.push_back(make_revolution_input(c.mesh));
+  const auto arr = build_meridian_arrangement(a, Axis{}, in);
+  REQUIRE(arr.profiles.size() == 1);
+  CHECK_FALSE(arr.profiles[0].complete);
+  CHECK_THAT(arr.profiles[0].problem, Catch::Contains("torus"));
+  CHECK_THROWS_WITH(mesh_axisymmetric_assembly(a, Axis{}, arr, {}), Catch::Contains("'o_ring'") && Catch::Contains("torus"));
+}

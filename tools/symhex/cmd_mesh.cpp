@@ -53,8 +53,8 @@ void require_axisymmetric(const Assembly& assembly, const ClassifyResult& cls) {
 
 int run_mesh(const std::vector<std::string>& argv) {
   ArgSpec spec;
-  spec.with_value = {"out", "axis", "delta-theta-max", "intent", "size", "format", "angle-divisions", "threads"};
-  spec.flags = {"quiet", "require-complete", "no-check"};
+  spec.with_value = {"out", "axis", "delta-theta-max", "intent", "size", "format", "angle-divisions"};
+  spec.flags = {"quiet", "no-check"};
   spec.min_positional = 1;
   add_input_options(spec);
   const Args args = parse_args(argv, spec, "mesh");
@@ -110,6 +110,9 @@ int run_mesh(const std::vector<std::string>& argv) {
   report["components"] = comps;
   report["interfaces"] = interfaces_json(m);
   report["intent"] = intent;
+  // Both intents differ only where cyclic cells meet revolve cells (transitions); a fully
+  // axisymmetric assembly has none, so its fine and coarse meshes are the same.
+  report["intent_note"] = "axisymmetric assembly: the fine and coarse intents give the same mesh";
   Json files = Json::array();
   for (const auto& f : formats) files.push_back((out.dir() / ("mesh." + f)).string());
   files.push_back((out.dir() / "meridian.svg").string());
@@ -149,6 +152,11 @@ int run_mesh(const std::vector<std::string>& argv) {
   report["timings"] = timings.to_json();
   out.write_json("report.json", report);
   out.commit();
+  if (!run_check) {
+    std::printf("%zu hexahedra, %zu nodes (M = %d, %zu core cells); not checked (--no-check)\n", r.mesh.hexes.size(),
+                r.mesh.nodes.size(), r.angle_divisions, r.core_cells);
+    return 0;
+  }
   std::printf("%zu hexahedra, %zu nodes (M = %d, %zu core cells), min scaled Jacobian %.3f, volume %.6g "
               "(input %.6g, %+.3f %%), %zu interface quads\n",
               r.mesh.hexes.size(), r.mesh.nodes.size(), r.angle_divisions, r.core_cells, c.min_scaled_jacobian,

@@ -50,7 +50,13 @@ ComponentProfile assemble_component_profile(const std::vector<ProfileChain>& all
   prof.component = component;
   std::vector<const ProfileChain*> chains;
   for (const auto& c : all_chains)
-    if (c.component == component) chains.push_back(&c);
+    if (c.component == component) {
+      if (c.closed_meridian) {
+        prof.problem = "face " + std::to_string(c.face) + " is closed with a closed meridian (a torus): not supported yet";
+        return prof;
+      }
+      chains.push_back(&c);
+    }
   if (chains.empty()) {
     prof.problem = "no face of revolution";
     return prof;

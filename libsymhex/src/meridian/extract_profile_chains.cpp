@@ -147,6 +147,19 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
       total_winding += loops[i].winding;
       if (std::abs(loops[i].winding) > M_PI && loops[i].spread <= circle_tol) circles.push_back(static_cast<int>(i));
     }
+    double r_min = std::numeric_limits<double>::infinity();
+    for (auto v : verts) r_min = std::min(r_min, img[v].x);
+    const double axis_tol = std::max(tol, 10 * tolerance.floor_abs());
+    // A closed face covers the axis only if it reaches it (a sphere); a torus-like closed
+    // face has a closed meridian, which a chain between two ends cannot represent.
+    if (loops.empty() && r_min > axis_tol) {
+      ProfileChain closed;
+      closed.component = component;
+      closed.face = face;
+      closed.closed_meridian = true;
+      chains.push_back(std::move(closed));
+      continue;
+    }
     const bool covers_axis = std::abs(total_winding) > M_PI || loops.empty();
 
     // Geodesic distance in the (r, z) image from the start circle (or an extreme vertex).
@@ -199,15 +212,23 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
 
     std::vector<Vec2> pts;
     if (start_circle >= 0) pts.push_back(loops[start_circle].mean);
-    else if (covers_axis) pts.push_back({0.0, img[verts[order.front()]].y});
     std::vector<char> on_end(n, 0), on_start(n, 0);
     if (start_circle >= 0) for (auto v : loops[start_circle].vertices) on_start[local[v]] = 1;
     if (end_circle >= 0) for (auto v : loops[end_circle].vertices) on_end[local[v]] = 1;
     for (std::uint32_t li : order)
       if (!on_start[li] && !on_end[li]) pts.push_back(img[verts[li]]);
     if (end_circle >= 0) pts.push_back(loops[end_circle].mean);
-    else if (covers_axis) pts.push_back({0.0, pts.back().y});
-    for (Vec2& p : pts) if (p.x < tolerance.floor_abs()) p.x = std::max(0.0, p.x);
+    // A face covering the axis reaches it at its ends without a circle: the extreme vertex
+    // (a pole) goes onto the axis when it is within the tolerance of it, else a point on the
+    // axis closes the chain.
+    if (covers_axis && start_circle < 0) {
+      if (pts.front().x <= axis_tol) pts.front().x = 0;
+      else pts.insert(pts.begin(), Vec2{0.0, pts.front().y});
+    }
+    if (covers_axis && end_circle < 0) {
+      if (pts.back().x <= axis_tol) pts.back().x = 0;
+      else pts.push_back({0.0, pts.back().y});
+    }
 
     // Orient the chain with the material on its left: the face's outward normals, taken in
     // the meridian plane, point to the right of the chain.

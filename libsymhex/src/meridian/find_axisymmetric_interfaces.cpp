@@ -89,12 +89,10 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
             const bool pa = face_partial[{A.component, A.face}], pb = face_partial[{B.component, B.face}];
             if (pa && pb) continue;
             if (dot(da, B.b - B.a) > 0) {
-              if (pa || pb) continue;  // a partial face beside a full one on the same side: a 3D matter too
-              std::ostringstream msg;
-              msg << "components '" << names[A.component] << "' and '" << names[B.component]
-                  << "' overlap: their profiles run along each other with material on the same side near (r, z) = ("
-                  << P.x << ", " << P.y << ")";
-              throw GeometryError(msg.str());
+              // Same direction: material on the same side. Either an overlap (caught with its
+              // area by the arrangement's check) or a part thinner than the contact tolerance
+              // lying on the other (a shim): not an interface either way.
+              continue;
             }
             auto& f = found[{A.component, A.face, B.component, B.face}];
             f.components = {A.component, B.component};

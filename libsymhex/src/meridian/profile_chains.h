@@ -22,9 +22,9 @@ ComponentProfile assemble_component_profile(const std::vector<ProfileChain>& cha
 /// Douglas-Peucker simplification within tol_abs keeping the end points.
 std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, double tol_abs);
 
-/// Finds coinciding chains of different components (within the contact tolerance).
-/// @throws GeometryError when two components' profiles run along each other with the
-///         material on the same side (interpenetration), naming both and a witness point.
+/// Finds coinciding chains of different components (within the contact tolerance) with the
+/// material on opposite sides. Pieces with the material on the same side are not contacts;
+/// real overlaps are caught (with their area) by the arrangement's overlap check.
 std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vector<ComponentProfile>& profiles,
                                                                 const std::vector<ProfileChain>& chains,
                                                                 const std::vector<std::string>& names,

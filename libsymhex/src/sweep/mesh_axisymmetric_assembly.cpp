@@ -68,12 +68,19 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
         r_max = std::max(r_max, g.vertices[v].x);
         touches = touches || on_axis(v);
       }
-      if (touches) {
-        needs_core = true;
-        for (std::int32_t v : loop)
-          if (!on_axis(v)) r_min_off_axis = std::min(r_min_off_axis, g.vertices[v].x);
-      }
+      if (touches) needs_core = true;
     }
+  // r_core stays below every vertex of every loop (holes included) of the regions touching
+  // the axis, so the cut meets only the edges leaving the axis.
+  for (std::int32_t r : material) {
+    bool touches = false;
+    for (const auto& loop : arr.regions[r].loops)
+      for (std::int32_t v : loop) touches = touches || on_axis(v);
+    if (!touches) continue;
+    for (const auto& loop : arr.regions[r].loops)
+      for (std::int32_t v : loop)
+        if (!on_axis(v)) r_min_off_axis = std::min(r_min_off_axis, g.vertices[v].x);
+  }
   int M = options.angle_divisions;
   if (M <= 0) M = std::max(8, 4 * static_cast<int>(std::ceil(2 * M_PI * r_max / H / 4.0)));
   if (needs_core && M % 4 != 0) throw UsageError("angle divisions must be a multiple of 4 when a core is present");
@@ -130,6 +137,10 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
         core.bottom_cut = cut_vertex(Q, Y);
         core.top_axis = g.vertices[P];
         core.bottom_axis = g.vertices[Q];
+        if (P == Q)
+          throw GeometryError("component '" + assembly.components[comp].name + "': its profile touches the axis at the "
+                              "single point (r, z) = (0, " + std::to_string(core.top_axis.y) +
+                              ") (an apex between two sloped faces): no core cell can be placed there");
         if (!(core.top_axis.y > core.bottom_axis.y))
           throw GeometryError("component '" + assembly.components[comp].name +
                               "': a region touches the axis from the wrong side (inconsistent profile orientation)");
@@ -188,7 +199,9 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
     }
     return path;
   };
+  std::vector<char> covered(g.vertices.size(), 0);  // vertices on a traced curve
   auto add_curve = [&](const std::vector<std::int32_t>& path) {
+    for (std::int32_t v : path) covered[v] = 1;
     Curve c;
     c.start = point(path.front());
     c.end = point(path.back());
@@ -209,9 +222,9 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
     for (std::int32_t nx : adj[v])
       if (!directed.count({static_cast<std::int32_t>(v), nx})) add_curve(trace(static_cast<std::int32_t>(v), nx));
   }
-  // Closed loops without any break vertex (a circle-like profile): break at its lowest vertex.
+  // Closed loops without any break vertex (a circle-like profile): break at one of their vertices.
   for (std::size_t v = 0; v < g.vertices.size(); ++v)
-    if (!adj[v].empty() && !directed.count({static_cast<std::int32_t>(v), *adj[v].begin()})) {
+    if (!adj[v].empty() && !covered[v]) {
       breaks[v] = 1;
       for (std::int32_t nx : adj[v])
         if (!directed.count({static_cast<std::int32_t>(v), nx})) add_curve(trace(static_cast<std::int32_t>(v), nx));
@@ -253,18 +266,35 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
   // profile misses the quality bounds (min scaled Jacobian 0.3, 95 % of quads at least 0.5),
   // typically because a curved region is only one or two cells thick at this size, the
   // profile is re-meshed finer, at most options.max_refinements times.
+  // Attempts: the preferred methods (mapped, submapped, free), then the free mesher alone
+  // (a structured map of a strongly curved band shears its cells), each finer in turn.
+  auto meets = [&](const QuadQuality& q) {
+    return q.min_scaled_jacobian >= options.min_scaled_jacobian && q.share_ge_0_5 >= options.min_share_ge_0_5;
+  };
+  auto better = [](const QuadQuality& a, const QuadQuality& b) {
+    return std::min(a.share_ge_0_5, 0.95) + a.min_scaled_jacobian > std::min(b.share_ge_0_5, 0.95) + b.min_scaled_jacobian;
+  };
+  QuadMeshOptions free_only;
+  free_only.allow_mapped = false;
+  free_only.allow_submapped = false;
   QuadMeshResult qm = mesh_quad_regions(in);
-  for (int attempt = 0; attempt < options.max_refinements; ++attempt) {
-    const QuadQuality quality = measure_quad_quality(qm.mesh);
-    if (quality.min_scaled_jacobian >= options.min_scaled_jacobian &&
-        quality.share_ge_0_5 >= options.min_share_ge_0_5)
-      break;
-    in.size *= 0.75;
-    for (auto& region : in.regions)
-      if (region.size > 0) region.size *= 0.75;
-    qm = mesh_quad_regions(in);
-    res.profile_refinements = attempt + 1;
+  QuadQuality best_quality = measure_quad_quality(qm.mesh);
+  double best_size = in.size;
+  for (int attempt = 0; attempt <= options.max_refinements && !meets(best_quality); ++attempt) {
+    if (attempt > 0) {
+      in.size *= 0.75;
+      for (auto& region : in.regions)
+        if (region.size > 0) region.size *= 0.75;
+      QuadMeshResult finer = mesh_quad_regions(in);
+      const QuadQuality q = measure_quad_quality(finer.mesh);
+      if (better(q, best_quality)) { qm = std::move(finer); best_quality = q; best_size = in.size; res.profile_refinements = attempt; }
+      if (meets(best_quality)) break;
+    }
+    QuadMeshResult free_mesh = mesh_quad_regions(in, free_only);
+    const QuadQuality q = measure_quad_quality(free_mesh.mesh);
+    if (better(q, best_quality)) { qm = std::move(free_mesh); best_quality = q; best_size = in.size; res.profile_refinements = attempt; }
   }
+  in.size = best_size;
   res.size_abs = in.size;
   {
     // Keep only nodes used by a quad or a core's cut curve: every 2D node is revolved M times.

@@ -55,6 +55,9 @@ struct ProfileChain {
   double tolerance_abs = 0;       ///< local tolerance the chain was simplified with
   double face_area = 0;           ///< area of the face's triangles
   bool partial = false;           ///< pseudo-axisymmetric: covers only part of the turn
+  /// A closed face whose meridian is a closed curve away from the axis (a torus): not
+  /// represented yet (no points); its component's profile is reported incomplete.
+  bool closed_meridian = false;
 };
 
 /// Corner types of a profile vertex by its interior angle α (material side), as in

@@ -31,8 +31,10 @@ struct AxisymmetricMeshOptions {
   /// A profile polyline is split into separate curves where it turns by more than this
   /// (so corners become curve ends the quad mesher can classify).
   double feature_angle_rad = 0.5236;
-  /// Quality bounds of the profile quads (and so of the revolved hexes); a profile missing
-  /// them is re-meshed with the size reduced by 0.75, at most max_refinements times.
+  /// Quality bounds of the profile quads (and so of the revolved hexes). A profile missing
+  /// them is re-meshed with the free mesher alone (a structured map of a curved band shears
+  /// its cells), then with the size reduced by 0.75, at most max_refinements times; the
+  /// first profile meeting them, else the best, is kept.
   double min_scaled_jacobian = 0.3;
   double min_share_ge_0_5 = 0.95;
   int max_refinements = 4;
