@@ -138,3 +138,19 @@ TEST_CASE("an overlapping contact is told from engulfed and exact-match ones", "
   CHECK(m.interfaces[0].length == Approx(5).epsilon(1e-12));
   CHECK(m.interfaces[0].area == Approx(2 * M_PI * 20 * 5).epsilon(5e-3));
 }
+
+TEST_CASE("a gap just beyond the contact tolerance is reported with a witness point", "[meridian]") {
+  // Sleeve bore at r = 10.5 around a shaft of r = 10: L ≈ 112, contact tolerance ≈ 0.11,
+  // gap 0.5 is within 10 × tolerance: a near contact, not an interface.
+  Assembly a;
+  a.components.push_back(comp("shaft", {{0, 0}, {10, 0}, {10, 100}, {0, 100}}, 180));
+  a.components.push_back(comp("sleeve", {{10.5, 20}, {16, 20}, {16, 80}, {10.5, 80}}, 180));
+  const auto m = build(a);
+  CHECK(m.interfaces.empty());
+  REQUIRE(m.near_contacts.size() == 1);
+  CHECK(m.near_contacts[0].components == std::array<std::int32_t, 2>{0, 1});
+  CHECK(m.near_contacts[0].gap_abs == Approx(0.5).epsilon(1e-9));
+  CHECK(m.near_contacts[0].witness.x == Approx(10));
+  CHECK(m.near_contacts[0].witness.y >= 20);
+  CHECK(m.near_contacts[0].witness.y <= 80);
+}

@@ -46,6 +46,15 @@ int run_interfaces(const std::vector<std::string>& argv) {
   if (!m.footprints.empty())
     warnings.push_back("contacts inside cyclic and non-axisymmetric zones (3D interfaces) are not computed yet: "
                        "only axisymmetric interfaces are listed");
+  for (const auto& n : m.near_contacts) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "components '%s' and '%s' face each other at a gap of %.6g (beyond the contact tolerance %.6g) "
+                  "near (r, z) = (%.6g, %.6g): not taken as an interface",
+                  names[n.components[0]].c_str(), names[n.components[1]].c_str(), n.gap_abs, m.tolerance_abs,
+                  n.witness.x, n.witness.y);
+    warnings.push_back(line);
+  }
   report["warnings"] = warnings;
   report["files"] = Json::array({(out.dir() / "meridian.svg").string()});
   report["timings"] = timings.to_json();

@@ -38,11 +38,15 @@ Json meridian_json(const MeridianArrangement& m, const Assembly& assembly) {
   Json footprints = Json::array();
   for (const auto& f : m.footprints)
     footprints.push_back({{"component", f.component}, {"order", f.order}, {"area", f.area}, {"faces", f.faces}});
+  Json near = Json::array();
+  for (const auto& n : m.near_contacts)
+    near.push_back({{"components", {n.components[0], n.components[1]}}, {"faces", {n.faces[0], n.faces[1]}},
+                    {"gap", n.gap_abs}, {"witness_rz", {n.witness.x, n.witness.y}}});
   std::size_t labelled = 0;
   for (const auto& r : m.regions) labelled += r.component >= 0;
   return {{"vertices", m.vertices.size()}, {"edges", m.edges.size()}, {"regions", m.regions.size()},
           {"material_regions", labelled}, {"chains", m.chains.size()}, {"tolerance", m.tolerance_abs},
-          {"profiles", profiles}, {"footprints", footprints}};
+          {"profiles", profiles}, {"footprints", footprints}, {"near_contacts", near}};
 }
 
 }  // namespace symhex::cli

@@ -299,7 +299,7 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
       out.footprints.insert(out.footprints.end(), fps.begin(), fps.end());
     }
   }
-  out.interfaces = detail::find_axisymmetric_interfaces(out.profiles, out.chains, names, tol);
+  out.interfaces = detail::find_axisymmetric_interfaces(out.profiles, out.chains, names, tol, &out.near_contacts);
 
   // Snap coinciding pieces (profiles, chains of incomplete profiles, footprints), then check
   // that no two components overlap by more than the tolerance.

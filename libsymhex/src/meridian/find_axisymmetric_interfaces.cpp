@@ -31,8 +31,11 @@ std::vector<Segment> chain_segments(const std::vector<ProfileChain>& chains, std
 std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vector<ComponentProfile>& profiles,
                                                                 const std::vector<ProfileChain>& chains,
                                                                 const std::vector<std::string>& names,
-                                                                const Tolerance& tolerance) {
+                                                                const Tolerance& tolerance,
+                                                                std::vector<NearContact>* near_contacts) {
   const double tol = tolerance.contact_abs();
+  const double reach = kNearContactFactor * tol;
+  std::map<std::array<std::int32_t, 4>, NearContact> near;
   std::map<std::pair<std::int32_t, std::int32_t>, double> face_length, face_coverage;
   std::map<std::pair<std::int32_t, std::int32_t>, bool> face_partial;
   for (const auto& c : chains) {
@@ -57,10 +60,10 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
       std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
       auto key = [&](std::int64_t x, std::int64_t y) { return x * 73856093LL ^ y * 19349663LL; };
       auto cells = [&](const Vec2& a, const Vec2& b, auto&& fn) {
-        const std::int64_t x0 = static_cast<std::int64_t>(std::floor((std::min(a.x, b.x) - tol) / cell));
-        const std::int64_t x1 = static_cast<std::int64_t>(std::floor((std::max(a.x, b.x) + tol) / cell));
-        const std::int64_t y0 = static_cast<std::int64_t>(std::floor((std::min(a.y, b.y) - tol) / cell));
-        const std::int64_t y1 = static_cast<std::int64_t>(std::floor((std::max(a.y, b.y) + tol) / cell));
+        const std::int64_t x0 = static_cast<std::int64_t>(std::floor((std::min(a.x, b.x) - reach) / cell));
+        const std::int64_t x1 = static_cast<std::int64_t>(std::floor((std::max(a.x, b.x) + reach) / cell));
+        const std::int64_t y0 = static_cast<std::int64_t>(std::floor((std::min(a.y, b.y) - reach) / cell));
+        const std::int64_t y1 = static_cast<std::int64_t>(std::floor((std::max(a.y, b.y) + reach) / cell));
         for (auto x = x0; x <= x1; ++x)
           for (auto y = y0; y <= y1; ++y) fn(key(x, y));
       };
@@ -83,11 +86,27 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
             if (tbb - ta <= tol) continue;
             const Vec2 P = A.a + da * ta, Q = A.a + da * tbb;
             const double d1 = point_segment_distance(P, B.a, B.b), d2 = point_segment_distance(Q, B.a, B.b);
-            if (std::max(d1, d2) > tol) continue;
             // Two partial faces may share an (r, z) image at different angles: whether they
             // touch is a 3D question (the interfaces stage), not the meridian's.
             const bool pa = face_partial[{A.component, A.face}], pb = face_partial[{B.component, B.face}];
             if (pa && pb) continue;
+            if (std::max(d1, d2) > tol) {
+              // Facing surfaces of two full faces running parallel just beyond the contact
+              // tolerance: almost certainly meant to touch (a modelling gap): reported.
+              const double l_b = norm(B.b - B.a);
+              const bool parallel = l_b > 0 && std::abs(cross(da, (B.b - B.a) * (1.0 / l_b))) * (tbb - ta) <= tol;
+              if (!pa && !pb && parallel && std::max(d1, d2) <= reach && dot(da, B.b - B.a) < 0) {
+                auto& nc = near[{A.component, A.face, B.component, B.face}];
+                const double gap = std::min(d1, d2);
+                if (nc.components[0] < 0 || gap < nc.gap_abs) {
+                  nc.components = {A.component, B.component};
+                  nc.faces = {A.face, B.face};
+                  nc.gap_abs = gap;
+                  nc.witness = d1 <= d2 ? P : Q;
+                }
+              }
+              continue;
+            }
             if (dot(da, B.b - B.a) > 0) {
               // Same direction: material on the same side. Either an overlap (caught with its
               // area by the arrangement's check) or a part thinner than the contact tolerance
@@ -108,6 +127,9 @@ std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vecto
       }
     }
   }
+  if (near_contacts)
+    for (auto& [key, nc] : near)
+      if (!found.count(key)) near_contacts->push_back(nc);
   std::vector<AxisymmetricInterface> out;
   for (auto& [key, f] : found) {
     const double la = face_length[{f.components[0], f.faces[0]}], lb = face_length[{f.components[1], f.faces[1]}];

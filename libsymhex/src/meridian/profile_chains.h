@@ -28,7 +28,11 @@ std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& points, double tol_
 std::vector<AxisymmetricInterface> find_axisymmetric_interfaces(const std::vector<ComponentProfile>& profiles,
                                                                 const std::vector<ProfileChain>& chains,
                                                                 const std::vector<std::string>& names,
-                                                                const Tolerance& tolerance);
+                                                                const Tolerance& tolerance,
+                                                                std::vector<NearContact>* near_contacts = nullptr);
+
+/// Near contacts are looked for out to this multiple of the contact tolerance.
+inline constexpr double kNearContactFactor = 10.0;
 
 /// Distance from p to the segment ab.
 double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);

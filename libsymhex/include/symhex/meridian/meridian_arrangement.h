@@ -113,6 +113,16 @@ struct AxisymmetricInterface {
   std::string kind;                           ///< "axisymmetric-axisymmetric" or "axisymmetric-pseudo-axisymmetric"
 };
 
+/// Two full faces of revolution of different components facing each other in parallel at
+/// a gap just beyond the contact tolerance (up to 10 times it): surfaces that were almost
+/// certainly meant to touch. Reported with the gap and a witness point, never snapped.
+struct NearContact {
+  std::array<std::int32_t, 2> components{-1, -1};
+  std::array<std::int32_t, 2> faces{-1, -1};
+  double gap_abs = 0;  ///< smallest distance found between the two, model units
+  Vec2 witness;        ///< (r, z) where it occurs, on the first component's face
+};
+
 /// One edge of the planar arrangement with the faces that lie along it.
 struct MeridianEdge {
   std::array<std::int32_t, 2> vertices{-1, -1};
@@ -138,6 +148,7 @@ struct MeridianArrangement {
   std::vector<ComponentProfile> profiles;  ///< one per component
   std::vector<Footprint> footprints;
   std::vector<AxisymmetricInterface> interfaces;
+  std::vector<NearContact> near_contacts;
 };
 
 /// Builds the meridian arrangement of an assembly about `axis`.
