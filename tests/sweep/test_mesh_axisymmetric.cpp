@@ -86,6 +86,10 @@ TEST_CASE("a pointed cone touching the axis gets a core with a sloped cap", "[sw
   CHECK(c.inverted == 0);
   CHECK(c.open_boundary_edges == 0);
   CHECK(c.pieces == 1);
+  // Known shortfall (noted on the issue): the core under a cone tip follows the 56° cap,
+  // which shears its top layers: min 0.276 and 91.7 % >= 0.5 here, below 0.3 / 95 %.
+  CHECK(c.min_scaled_jacobian >= 0.25);
+  CHECK(c.share_scaled_jacobian_ge_0_5 >= 0.9);
   CHECK(c.volume == Approx(M_PI * 400 * 30 / 3).epsilon(0.01));
 }
 
@@ -98,6 +102,7 @@ TEST_CASE("a ring away from the axis needs no core", "[sweep]") {
   CHECK(c.inverted == 0);
   CHECK(c.open_boundary_edges == 0);
   CHECK(c.min_scaled_jacobian >= 0.3);
+  CHECK(c.share_scaled_jacobian_ge_0_5 >= 0.95);
 }
 
 TEST_CASE("a cavity close to the axis keeps the core below it", "[sweep]") {
@@ -116,6 +121,9 @@ TEST_CASE("a cavity close to the axis keeps the core below it", "[sweep]") {
   CHECK(c.inverted == 0);
   CHECK(c.overused_faces == 0);
   CHECK(c.open_boundary_edges == 0);
+  CHECK(c.pieces == 1);
+  CHECK(c.min_scaled_jacobian >= 0.3);
+  CHECK(c.share_scaled_jacobian_ge_0_5 >= 0.95);
   CHECK(c.volume == Approx(a.components[0].mesh.volume()).epsilon(0.01));
 }
 
