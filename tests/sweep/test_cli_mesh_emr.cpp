@@ -119,9 +119,10 @@ TEST_CASE("symhex mesh: engine5 complete", "[sweep][cli][emr][slow][!mayfail]") 
 }
 
 // Known failure (end of session 2): on a clean clone the flange's files differ between
-// --threads 1 and 2 (a determinism defect in mesh_emr's parallel path, issue 9).
-TEST_CASE("symhex mesh: --threads 1 and 2 write identical files", "[sweep][cli][emr][!mayfail]") {
-  for (const char* model : {"stack", "flange"}) {
+// --threads 1 and 2, each a separate process: nothing may depend on addresses (the cell
+// graph used to be traced in the order of CGAL handles, which changed from run to run).
+TEST_CASE("symhex mesh: --threads 1 and 2 write identical files", "[sweep][cli][emr]") {
+  for (const char* model : {"stack", "flange", "hub_casing", "discs_c10_c4"}) {
     const std::string in = bundled_example(std::string(model) + ".obj").string();
     const Json a = mesh_model(in, "fine", "emr_t1", {"--threads", "1", "--format", "vtu,inp"});
     const Json b = mesh_model(in, "fine", "emr_t2", {"--threads", "2", "--format", "vtu,inp"});

@@ -187,6 +187,19 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
   std::map<Arr::Vertex_const_handle, std::vector<Arr::Halfedge_const_handle>> out_edges;  // outgoing used halfedges
   for (auto e = arr.halfedges_begin(); e != arr.halfedges_end(); ++e)
     if (used(e)) out_edges[e->source()].push_back(e);
+  // Deterministic order (the maps above are keyed by handles, i.e. by addresses): vertices
+  // lexicographically by their exact point, each vertex's halfedges by their target's.
+  auto point_less = [](Arr::Vertex_const_handle a, Arr::Vertex_const_handle b) {
+    return CGAL::compare_xy(a->point(), b->point()) == CGAL::SMALLER;
+  };
+  std::vector<Arr::Vertex_const_handle> vorder;
+  for (auto& [v, hs] : out_edges) {
+    vorder.push_back(v);
+    std::sort(hs.begin(), hs.end(), [&](Arr::Halfedge_const_handle a, Arr::Halfedge_const_handle b) {
+      return point_less(a->target(), b->target());
+    });
+  }
+  std::sort(vorder.begin(), vorder.end(), point_less);
   auto is_break = [&](Arr::Vertex_const_handle v) {
     const auto& hs = out_edges[v];
     if (hs.size() != 2) return true;
@@ -201,10 +214,7 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
   CellGraph& g = out.graph;
   std::map<Arr::Vertex_const_handle, std::int32_t> vid;
   std::map<Arr::Vertex_const_handle, bool> brk;
-  for (const auto& [v, hs] : out_edges) {
-    (void)hs;
-    brk[v] = is_break(v);
-  }
+  for (auto v : vorder) brk[v] = is_break(v);
   auto vertex_id = [&](Arr::Vertex_const_handle v) {
     auto it = vid.find(v);
     if (it != vid.end()) return it->second;
@@ -233,12 +243,12 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
       use_of[h->twin()] = {id, true};
     }
   };
-  for (const auto& [v, hs] : out_edges)
+  for (auto v : vorder)
     if (brk[v])
-      for (auto h : hs)
+      for (auto h : out_edges[v])
         if (!use_of.count(h)) trace(h);
-  for (const auto& [v, hs] : out_edges)  // closed chains without a break vertex
-    for (auto h : hs)
+  for (auto v : vorder)  // closed chains without a break vertex
+    for (auto h : out_edges[v])
       if (!use_of.count(h)) {
         brk[v] = true;
         trace(h);
