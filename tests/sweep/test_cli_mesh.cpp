@@ -67,6 +67,25 @@ TEST_CASE("symhex mesh usage errors exit 2", "[sweep][cli]") {
   CHECK(run_symhex({"mesh", in, "--angle-divisions", "10"}).exit_code == 2);
 }
 
+TEST_CASE("symhex mesh --angle-divisions forces M on every angular group, or names the group it cannot", "[sweep][cli]") {
+  const auto out = fresh_dir("mesh_angle_divisions");
+  const auto r = run_symhex({"mesh", bundled_example("stack.obj").string(), "--angle-divisions", "48", "--quiet",
+                             "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Json rep = Json::parse(read_text(out / "report.json"));
+  REQUIRE(rep["mesh"]["group_divisions"].size() == 1);
+  CHECK(rep["mesh"]["group_divisions"][0].get<int>() == 48);
+  CHECK(rep["check"]["inverted"].get<int>() == 0);
+  // hub_casing's group carries the C10 pads: 44 is not a multiple of 10.
+  const auto bad = fresh_dir("mesh_angle_divisions_bad");
+  const auto e = run_symhex({"mesh", bundled_example("hub_casing.obj").string(), "--angle-divisions", "44", "--quiet",
+                             "--out", bad.string()});
+  CHECK(e.exit_code == 2);
+  CHECK_THAT(e.err, Catch::Contains("orders {10}") && Catch::Contains("needs a multiple of 10"));
+  CHECK_FALSE(std::filesystem::exists(bad / "report.json"));
+}
+
 TEST_CASE("symhex interfaces lists the axisymmetric contacts of the five-component assembly", "[meridian][cli]") {
   const auto out = fresh_dir("interfaces_engine5");
   const auto r = run_symhex({"interfaces", bundled_example("engine5.obj").string(), "--quiet", "--out", out.string()});

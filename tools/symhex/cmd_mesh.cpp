@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
@@ -17,16 +18,7 @@
 #include "symhex/io/write_hex_mesh.h"
 #include "symhex/io/write_meridian_svg.h"
 #include "symhex/meridian/make_meridian_inputs.h"
-#include "symhex/sweep/mesh_axisymmetric_assembly.h"
 #include "symhex/sweep/mesh_emr.h"
-
-// Decomposition is written in parallel with this command: referenced weakly, so that until
-// it exists the command keeps meshing fully axisymmetric assemblies the old way.
-namespace symhex {
-Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& classification,
-                       const MeridianArrangement& arrangement, const DecomposeOptions& options,
-                       const ProgressFn& progress) __attribute__((weak));
-}  // namespace symhex
 
 namespace symhex::cli {
 namespace {
@@ -44,23 +36,25 @@ std::vector<std::string> parse_formats(const std::string& text) {
   return f;
 }
 
-void require_axisymmetric(const Assembly& assembly, const ClassifyResult& cls) {
-  std::ostringstream msg;
-  int bad = 0;
-  for (std::size_t c = 0; c < cls.components.size(); ++c) {
-    int cyclic = 0, pseudo = 0, non = 0;
-    for (const auto& f : cls.components[c].faces) {
-      cyclic += f.cls == SymmetryClass::kCyclic;
-      pseudo += f.cls == SymmetryClass::kPseudoAxisymmetric;
-      non += f.cls == SymmetryClass::kNonAxisymmetric;
+/// --angle-divisions M: every angular group gets M divisions (a band's fine group its ratio
+/// times M). M must be a multiple of each group's lcm of orders times its multiplier.
+void force_angle_divisions(Emr& emr, int M) {
+  std::vector<int> ratio(emr.groups.size(), 1);
+  for (const TransitionBand& b : emr.transitions)
+    if (b.fine_group >= 0 && b.fine_group < static_cast<std::int32_t>(ratio.size()) && b.coarse_divisions > 0)
+      ratio[b.fine_group] = std::max(1, b.fine_divisions / b.coarse_divisions);
+  for (std::size_t g = 0; g < emr.groups.size(); ++g) {
+    AngularGroup& ag = emr.groups[g];
+    const int unit = std::lcm(std::max(1, ag.lcm), std::max(1, ag.multiplier));
+    if ((M * ratio[g]) % unit != 0) {
+      std::ostringstream msg;
+      msg << "--angle-divisions " << M << ": angular group " << g << " (orders {";
+      for (std::size_t i = 0; i < ag.orders.size(); ++i) msg << (i ? ", " : "") << ag.orders[i];
+      msg << "}, lcm " << ag.lcm << ", multiplier " << ag.multiplier << ") needs a multiple of " << unit;
+      throw UsageError(msg.str());
     }
-    if (cyclic + pseudo + non == 0) continue;
-    msg << (bad++ ? "; " : "") << "component '" << assembly.components[c].name << "' has " << cyclic << " cyclic, "
-        << pseudo << " pseudo-axisymmetric and " << non << " non-axisymmetric faces";
+    ag.divisions = M * ratio[g];
   }
-  if (bad)
-    throw GeometryError(msg.str() + ": swept-sector, transition and residual cells are not meshed yet "
-                                    "(this build has no decomposition); nothing written");
 }
 
 const char* kind_name(CellKind k) {
@@ -114,7 +108,6 @@ int run_mesh(const std::vector<std::string>& argv) {
   const int threads = args.positive_integer("threads", 1);
   const bool require_complete = args.flags.count("require-complete") > 0;
   if (args.flags.count("all-solid") && intent != "fine") throw UsageError("--all-solid is an EMR of the fine intent");
-  const bool emr_path = &decompose_assembly != nullptr;
 
   OutputDir out(args.value("out"), args.positional);
   Timings timings;
@@ -124,7 +117,6 @@ int run_mesh(const std::vector<std::string>& argv) {
   const ClassifyResult cls = timings.measure("classify", [&] {
     return classify_assembly(input.assembly, axis, classify_options, report_progress);
   });
-  if (!emr_path) require_axisymmetric(input.assembly, cls);
   const MeridianArrangement m = timings.measure("meridian", [&] {
     return build_meridian_arrangement(input.assembly, cls.axis, make_meridian_inputs(cls));
   });
@@ -139,15 +131,15 @@ int run_mesh(const std::vector<std::string>& argv) {
   double used_size = 0;
   std::string summary;
   EmrMeshResult er;
-  AxisymmetricMeshResult ar;
-  if (emr_path) {
+  {
     DecomposeOptions dopt;
     dopt.intent = intent == "coarse" ? SimulationIntent::kCoarse : SimulationIntent::kFine;
     dopt.variant = args.flags.count("all-solid") ? EmrVariant::kAllSolid : EmrVariant::kMixedDimensional;
     dopt.size_abs = size;
-    const Emr emr = timings.measure("decompose", [&] {
+    Emr emr = timings.measure("decompose", [&] {
       return decompose_assembly(input.assembly, cls, m, dopt, report_progress);
     });
+    if (angle_divisions > 0) force_angle_divisions(emr, angle_divisions);
     EmrMeshOptions mopt;
     mopt.size_abs = size > 0 ? size : emr.size_abs;
     mopt.threads = threads;
@@ -197,23 +189,6 @@ int run_mesh(const std::vector<std::string>& argv) {
     s << "], " << core_cells << " core cells, " << emr.cells.size() << " cells";
     if (!er.unmeshed_cells.empty()) s << ", " << er.unmeshed_cells.size() << " left out";
     summary = s.str();
-  } else {
-    AxisymmetricMeshOptions options;
-    options.size_abs = size;
-    options.angle_divisions = angle_divisions;
-    ar = timings.measure("quadmesh+revolve", [&] {
-      return mesh_axisymmetric_assembly(input.assembly, cls.axis, m, options, report_progress);
-    });
-    mesh = &ar.mesh;
-    direct_hexahedra = ar.direct_hexahedra;
-    direct_quadrilaterals = ar.direct_quadrilaterals;
-    used_size = ar.size_abs;
-    core_cells = ar.core_cells;
-    mesh_extra["profile_refinements"] = ar.profile_refinements;
-    mesh_extra["angle_divisions"] = ar.angle_divisions;
-    mesh_extra["core_radius"] = ar.core_radius_abs;
-    mesh_extra["region_methods"] = ar.region_methods;
-    summary = "M = " + std::to_string(ar.angle_divisions) + ", " + std::to_string(ar.core_cells) + " core cells";
   }
 
   // The independent check (DESIGN.md §3 step 9) runs on every mesh unless --no-check (benchmarks).
@@ -241,7 +216,6 @@ int run_mesh(const std::vector<std::string>& argv) {
   report["components"] = comps;
   report["interfaces"] = interfaces_json(m);
   report["intent"] = intent;
-  if (!emr_path) report["intent_note"] = "axisymmetric assembly: the fine and coarse intents give the same mesh";
   report["warnings"] = warnings;
   Json files = Json::array();
   for (const auto& f : formats) files.push_back((out.dir() / ("mesh." + f)).string());
