@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "decompose/decompose_detail.h"
+#include "io/svg_frame.h"
 #include "symhex/core/error.h"
 
 namespace symhex {
@@ -40,17 +41,6 @@ Json polygon_json(const std::vector<Vec2>& pts) {
   Json a = Json::array();
   for (const Vec2& p : pts) a.push_back({p.x, p.y});
   return a;
-}
-
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
 }
 
 std::string hex_colour(CellKind k) {
@@ -350,17 +340,13 @@ std::string profiles_svg(const Emr& emr, const std::vector<std::string>& names) 
   for (const Vec2& v : g.vertices) box.extend({v.x, v.y, 0});
   for (const auto& e : g.edges)
     for (const Vec2& v : e.shape) box.extend({v.x, v.y, 0});
-  if (box.empty()) box.extend({0, 0, 0}), box.extend({1, 1, 0});
-  box.extend({0, box.min.y, 0});
-  const double w = std::max(box.max.x - box.min.x, 1e-12), h = std::max(box.max.y - box.min.y, 1e-12);
-  const double scale = 760.0 / std::max(w, h), pad = 20;
-  const double W = w * scale + 2 * pad + 220, Hh = h * scale + 2 * pad;
-  auto X = [&](double r) { return pad + (r - box.min.x) * scale; };
-  auto Y = [&](double z) { return pad + (box.max.y - z) * scale; };
+  const detail::SvgFrame frame = detail::make_svg_frame(box, 220);
+  const double w = frame.w, scale = frame.scale, pad = frame.pad;
+  auto X = [&](double r) { return frame.x(r); };
+  auto Y = [&](double z) { return frame.y(z); };
   std::ostringstream s;
   s.precision(6);
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << Hh << "\" viewBox=\"0 0 " << W
-    << " " << Hh << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  detail::write_svg_open(s, frame);
   s << "<title>EMR cell graph (r right, z up)</title>\n";
   for (const auto& r : g.regions) {
     if (r.cell < 0) continue;
@@ -372,7 +358,7 @@ std::string profiles_svg(const Emr& emr, const std::vector<std::string>& names) 
       s << "Z ";
     }
     s << "\"><title>cell " << c.id << " " << cell_kind_name(c.kind) << " of "
-      << escape(c.component >= 0 && c.component < static_cast<int>(names.size()) ? names[c.component] : "?")
+      << detail::escape_xml(c.component >= 0 && c.component < static_cast<int>(names.size()) ? names[c.component] : "?")
       << (c.order > 0 ? " C" + std::to_string(c.order) : "") << "</title></path>\n";
   }
   for (const auto& e : g.edges) {
@@ -410,7 +396,7 @@ std::string profiles_svg(const Emr& emr, const std::vector<std::string>& names) 
     ly += 18;
   }
   for (std::size_t c = 0; c < names.size(); ++c, ly += 16)
-    s << "<text x=\"" << lx << "\" y=\"" << ly + 8 << "\" font-size=\"11\">" << c << ": " << escape(names[c]) << "</text>\n";
+    s << "<text x=\"" << lx << "\" y=\"" << ly + 8 << "\" font-size=\"11\">" << c << ": " << detail::escape_xml(names[c]) << "</text>\n";
   s << "</svg>\n";
   return s.str();
 }

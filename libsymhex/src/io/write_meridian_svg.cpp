@@ -4,21 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "io/svg_frame.h"
+
 namespace symhex {
 
 namespace {
 const char* kPalette[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2", "#edc948",
                           "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
 }  // namespace
 
 std::string meridian_svg(const MeridianArrangement& m, const std::vector<std::string>& names) {
@@ -27,19 +19,16 @@ std::string meridian_svg(const MeridianArrangement& m, const std::vector<std::st
   for (const auto& f : m.footprints)
     for (const auto& L : f.loops)
       for (const Vec2& v : L) box.extend({v.x, v.y, 0});
-  if (box.empty()) box.extend({0, 0, 0}), box.extend({1, 1, 0});
-  box.extend({0, box.min.y, 0});
-  const double w = std::max(box.max.x - box.min.x, 1e-12), h = std::max(box.max.y - box.min.y, 1e-12);
-  const double scale = 760.0 / std::max(w, h), pad = 20;
-  const double W = w * scale + 2 * pad + 160, H = h * scale + 2 * pad;
-  auto X = [&](double r) { return pad + (r - box.min.x) * scale; };
-  auto Y = [&](double z) { return pad + (box.max.y - z) * scale; };
+  const detail::SvgFrame frame = detail::make_svg_frame(box, 160);
+  const double W = frame.width, pad = frame.pad;
+  auto X = [&](double r) { return frame.x(r); };
+  auto Y = [&](double z) { return frame.y(z); };
   std::ostringstream s;
   s.precision(6);
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" viewBox=\"0 0 " << W
-    << " " << H << "\">\n<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
-       "patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#333\" stroke-width=\"1\"/>"
-       "</pattern></defs>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  detail::write_svg_open(s, frame,
+                         "<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
+                         "patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#333\" "
+                         "stroke-width=\"1\"/></pattern></defs>\n");
   s << "<title>meridian arrangement (r right, z up)</title>\n";
   for (const auto& r : m.regions) {
     if (r.component < 0) continue;
@@ -74,12 +63,12 @@ std::string meridian_svg(const MeridianArrangement& m, const std::vector<std::st
       << "\" stroke=\"" << colour << "\" stroke-width=\"" << (shared ? 3.5 : 1.2) << "\""
       << (e.on_axis ? " stroke-dasharray=\"4 3\"" : "") << "/>\n";
   }
-  s << "<line x1=\"" << X(0) << "\" y1=\"" << Y(box.min.y) << "\" x2=\"" << X(0) << "\" y2=\"" << Y(box.max.y)
+  s << "<line x1=\"" << X(0) << "\" y1=\"" << Y(frame.box.min.y) << "\" x2=\"" << X(0) << "\" y2=\"" << Y(frame.box.max.y)
     << "\" stroke=\"#888\" stroke-dasharray=\"8 4 2 4\"/>\n";
   for (std::size_t c = 0; c < names.size(); ++c)
     s << "<rect x=\"" << W - 150 << "\" y=\"" << pad + 18 * c << "\" width=\"12\" height=\"12\" fill=\""
       << kPalette[c % 10] << "\"/><text x=\"" << W - 132 << "\" y=\"" << pad + 18 * c + 11
-      << "\" font-size=\"12\" font-family=\"sans-serif\">" << escape(names[c]) << "</text>\n";
+      << "\" font-size=\"12\" font-family=\"sans-serif\">" << detail::escape_xml(names[c]) << "</text>\n";
   s << "<text x=\"" << W - 150 << "\" y=\"" << pad + 18 * names.size() + 11
     << "\" font-size=\"11\" font-family=\"sans-serif\">bold: interface</text>\n</svg>\n";
   return s.str();
