@@ -2,35 +2,54 @@
 """symhex benchmark suite: hex counts against the peers, side by side in one invocation.
 
 For each model and each size H it runs, on the same input:
-  symhex      `symhex mesh --size H --intent I` for each intent I (default fine and coarse;
-              when the command exists: its columns stay empty otherwise), with the share of
-              elements generated directly and seconds per stage
+  symhex      `symhex mesh --size H --intent I` for each intent I (default fine and coarse),
+              with the share of elements generated directly, the share of the input volume
+              meshed (cells left out are counted in `unmeshed_cells`) and seconds per stage
   tetgen      `symhex baseline --size H` (TetGen per component, pq1.414a<H^3/6sqrt2>Q)
-  tetgen@hex  `symhex baseline --size <the hex mesh's measured mean edge length>`
+  tetgen@hex  `symhex baseline --size <the intent's hex mesh's measured mean edge length>`,
+              one row per intent (run once when both intents give the same mean edge)
   gmsh-tet    Gmsh -3 (surfaces re-meshed from the STL: ClassifySurfaces + CreateGeometry,
               Mesh.MeshSizeMax = H), one Gmsh run per component, counts summed
   gmsh-hex    the same with Mesh.SubdivisionAlgorithm = 2 (every tet split into 4 hexes)
-and prints a CSV (stdout, and OUT/results.csv), a Markdown table (OUT/results.md, also
-printed after the CSV) and, when matplotlib is installed for /usr/bin/python3, PNG plots
-of element count and time against size (OUT/elements_vs_size.png, OUT/seconds_vs_size.png).
+and prints a CSV (stdout, and OUT/results.csv; with --json the JSON instead), writes
+OUT/results.json and a Markdown file OUT/results.md (also printed after the CSV) with three
+tables: every row; the ratios at matched mean edge length (hex/tet elements and nodes
+against tetgen@hex, the whole `symhex mesh` time against TetGen's at H and at the mean
+edge); symhex's seconds per stage. When matplotlib is installed for /usr/bin/python3 it
+also draws element count and time against size (OUT/elements_vs_size.png,
+OUT/seconds_vs_size.png).
 
-Times are wall-clock seconds of the whole command (reading to writing); peak memory is the
-command's maximum resident set (GNU /usr/bin/time %M), summed runs take the maximum.
+A model symhex (or a peer) cannot mesh keeps its rows: `status` says why (the error's last
+line, the stage it was in, or `timeout`). Times are wall-clock seconds of the whole command
+(reading to writing); peak memory is the command's maximum resident set (GNU /usr/bin/time
+%M), summed runs take the maximum.
 
-usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--build BUILD] [--out DIR]
+Ratio columns (symhex rows): tet_elements_at_mel, tet_nodes_at_mel, tet_mean_edge_at_mel
+(the tetgen@hex row of the intent), hex_per_tet_elements, hex_per_tet_nodes (measured
+counts), hex_per_tet_elements_mel3 (TetGen's count rescaled to the hex mean edge by
+(tet mean edge / hex mean edge)^3: TetGen keeps the input facets, so its mean edge misses
+the requested one), hex_per_gmsh_tet_elements (Gmsh -3 at the same H: Gmsh re-meshes and
+lands near H), tetgen_seconds (TetGen at H), mesh_per_tetgen_seconds (symhex mesh wall time
+/ TetGen's at H), mesh_per_tetgen_seconds_at_mel (/ TetGen's at the hex mean edge).
+
+usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--quick] [--build BUILD] [--out DIR]
            [--model NAME|PATH ...] [--size-rel F ...] [--size H ...] [--tools LIST]
-           [--timeout S] [--intent fine|coarse ...]
+           [--timeout S] [--budget S] [--intent fine|coarse ...] [--json]
+  --quick     a few minutes: the bundled hub_casing only (unless --model), H = L/20,
+              timeout 120 s per run
   --build     the build folder (default: build next to this script's parent)
   --model     a bundled example name (stack, hub_casing, ...), a shared-data folder name
               (pump_topcover, ...), or a path to an .obj/.stl/.off; repeatable.
               Default: every bundled example and every shared-data model.
   --size-rel  H as a fraction of the model's bounding-box diagonal (default 0.025 = L/40,
-              symhex baseline's default); repeatable, for the plots against size
+              symhex baseline's default; 0.05 with --quick); repeatable, for the plots
   --size      an absolute H (model units), used for every model; repeatable
   --tools     comma list out of symhex,tetgen,tetgen@hex,gmsh-tet,gmsh-hex (default: all)
-  --timeout   seconds per run before it is stopped and reported as 'timeout' (default 900)
-  --intent    simulation intents of the symhex rows (repeatable; default fine and coarse);
-              tetgen@hex uses the mean edge length of the first intent's hex mesh
+  --timeout   seconds per row before it is stopped and reported as 'timeout' (default 150;
+              a Gmsh row's component runs share it)
+  --budget    seconds for the whole suite: rows after it are reported as skipped
+  --intent    simulation intents of the symhex rows (repeatable; default fine and coarse)
+  --json      print the rows as JSON on stdout instead of the CSV and Markdown
 """
 import argparse
 import csv
@@ -52,8 +71,16 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared", "data"))
 TOOLS = ["symhex", "tetgen", "tetgen@hex", "gmsh-tet", "gmsh-hex"]
-COLUMNS = ["model", "tool", "intent", "size", "elements", "nodes", "direct_share", "mean_edge_length", "seconds",
-           "peak_memory_mb", "min_scaled_jacobian", "mean_scaled_jacobian", "stage_seconds", "status"]
+COLUMNS = ["model", "tool", "intent", "size", "elements", "nodes", "direct_share", "volume_share",
+           "mean_edge_length", "seconds", "peak_memory_mb", "min_scaled_jacobian", "mean_scaled_jacobian",
+           # ratios, on the symhex rows only (see RATIO_COLUMNS)
+           "tet_elements_at_mel", "tet_nodes_at_mel", "tet_mean_edge_at_mel", "hex_per_tet_elements",
+           "hex_per_tet_nodes", "hex_per_tet_elements_mel3", "hex_per_gmsh_tet_elements", "tetgen_seconds",
+           "mesh_per_tetgen_seconds", "mesh_per_tetgen_seconds_at_mel",
+           "stage_seconds", "unmeshed_cells", "status"]
+RATIO_COLUMNS = COLUMNS[COLUMNS.index("tet_elements_at_mel"):COLUMNS.index("stage_seconds")]
+QUICK_MODEL = "hub_casing"  # the smallest bundled assembly TetGen meshes in seconds (its facets are wide)
+QUICK_SIZE_REL = 0.05       # L/20
 
 
 # ----------------------------------------------------------------------------- inputs
@@ -237,8 +264,18 @@ def run_measured(cmd, timeout, cwd=None):
 
 
 def last_line(text):
-    lines = [l.strip() for l in text.splitlines() if l.strip()]
+    lines = [l.strip() for l in text.replace("\r", "\n").splitlines() if l.strip()]
     return lines[-1][:200] if lines else ""
+
+
+def last_progress_stage(text):
+    """The stage of symhex's last progress line on stderr ("\\rsymhex: <stage>  NN%"), or None."""
+    stage = None
+    for piece in text.replace("\r", "\n").splitlines():
+        parts = piece.split()
+        if len(parts) >= 3 and parts[0] == "symhex:" and parts[-1].endswith("%"):
+            stage = " ".join(parts[1:-1])
+    return stage
 
 
 # ----------------------------------------------------------------------------- measuring meshes
@@ -251,12 +288,15 @@ HEX_EDGES = np.array([[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7
                       [0, 4], [1, 5], [2, 6], [3, 7]])
 
 
-def mesh_figures(points, cells, edges_local):
-    """(elements, used nodes, unique edge count, sum of unique edge lengths)."""
+def mesh_figures(points, cells, edges_local, inside=None):
+    """(elements, used nodes, unique edge count, sum of unique edge lengths); with `inside`
+    (a mask per point) only the edges with both ends inside are measured."""
     used = np.unique(cells)
     e = cells[:, edges_local].reshape(-1, 2)
     e = np.sort(e, axis=1)
     e = np.unique(e, axis=0)
+    if inside is not None:
+        e = e[inside[e[:, 0]] & inside[e[:, 1]]]
     lengths = np.linalg.norm(points[e[:, 0]] - points[e[:, 1]], axis=1)
     return len(cells), len(used), len(e), float(lengths.sum())
 
@@ -281,14 +321,16 @@ def measure_msh(path, kind, box=None):
     if not blocks:
         return None
     cells = np.concatenate(blocks)
-    figures = mesh_figures(m.points, cells, TET_EDGES if kind == "tetra" else HEX_EDGES)
-    sj = hex_scaled_jacobians(m.points, cells) if kind == "hexahedron" else None
-    outside = 0
+    outside, inside = 0, None
     if box is not None:  # Gmsh occasionally places nodes far off (failed reparametrisations)
         lo, hi = box
         margin = 0.01 * float(np.linalg.norm(hi - lo))
-        p = m.points[np.unique(cells)]
-        outside = int(np.count_nonzero(np.any((p < lo - margin) | (p > hi + margin), axis=1)))
+        inside = ~np.any((m.points < lo - margin) | (m.points > hi + margin), axis=1)
+        outside = int(np.count_nonzero(~inside[np.unique(cells)]))
+    # The mean edge length leaves out edges to such nodes (else one stray node sets it).
+    figures = mesh_figures(m.points, cells, TET_EDGES if kind == "tetra" else HEX_EDGES,
+                           inside if outside else None)
+    sj = hex_scaled_jacobians(m.points, cells) if kind == "hexahedron" else None
     return figures, sj, outside
 
 
@@ -305,7 +347,8 @@ Mesh.SubdivisionAlgorithm = {subdivision};
 
 
 def run_gmsh(comp_stls, size, hexes, work, timeout, box=None):
-    """Sums over one Gmsh run per component."""
+    """Sums over one Gmsh run per component; `timeout` bounds the whole row."""
+    deadline = time.perf_counter() + timeout
     kind = "hexahedron" if hexes else "tetra"
     total = dict(elements=0, nodes=0, edges=0, length=0.0, seconds=0.0, mem=0.0, sj=[], outside=0)
     for i, stl in enumerate(comp_stls):
@@ -313,11 +356,16 @@ def run_gmsh(comp_stls, size, hexes, work, timeout, box=None):
         msh = geo[:-4] + ".msh"
         with open(geo, "w") as f:
             f.write(GEO.format(stl=os.path.basename(stl), size=float(size), subdivision=2 if hexes else 0))
+        left = deadline - time.perf_counter()
+        if left <= 0:
+            return None, f"timeout (after {total['seconds']:.0f} s, at component {i} of {len(comp_stls)})"
         status, seconds, mem, out, err = run_measured(
             ["gmsh", os.path.basename(geo), "-3", "-format", "msh4", "-o", os.path.basename(msh), "-v", "2"],
-            timeout, cwd=work)
+            left, cwd=work)
         total["seconds"] += seconds
         total["mem"] = max(total["mem"], mem or 0.0)
+        if status == "timeout":
+            return None, f"timeout (after {total['seconds']:.0f} s, in component {i} of {len(comp_stls)})"
         if status != 0 or not os.path.exists(msh):
             return None, f"gmsh {status} on component {i}: {last_line(err + out)}"
         got = measure_msh(msh, kind, box)
@@ -335,19 +383,27 @@ def run_gmsh(comp_stls, size, hexes, work, timeout, box=None):
     row = dict(elements=total["elements"], nodes=total["nodes"],
                mean_edge_length=total["length"] / max(total["edges"], 1),
                seconds=total["seconds"], peak_memory_mb=total["mem"],
-               status="ok" if not total["outside"] else f"ok, but {total['outside']} nodes outside the input box")
+               status="ok" if not total["outside"] else
+               f"ok, but {total['outside']} nodes outside the input box (their edges left out of the mean edge)")
     if total["sj"]:
         sj = np.concatenate(total["sj"])
         row["min_scaled_jacobian"], row["mean_scaled_jacobian"] = float(sj.min()), float(sj.mean())
     return row, ""
 
 
-def run_symhex_json(symhex, args, out_dir, timeout):
+def run_symhex_json(symhex, args, out_dir, timeout, quiet=True):
+    """(report or None, seconds, peak MB, why). Without `quiet` the progress lines on stderr
+    name the stage a failed or stopped run was in."""
     shutil.rmtree(out_dir, ignore_errors=True)
-    status, seconds, mem, out, err = run_measured([symhex] + args + ["--out", out_dir, "--quiet"], timeout)
+    status, seconds, mem, out, err = run_measured([symhex] + args + ["--out", out_dir] + (["--quiet"] if quiet else []),
+                                                  timeout)
     report_path = os.path.join(out_dir, "report.json")
     if status != 0 or not os.path.exists(report_path):
-        return None, seconds, mem, f"exit {status}: {last_line(err)}"
+        stage = last_progress_stage(err)
+        where = f" (in stage {stage})" if stage else ""
+        if status == "timeout":
+            return None, seconds, mem, f"timeout after {seconds:.0f} s{where}"
+        return None, seconds, mem, f"exit {status}{where}: {last_line(err)}"
     with open(report_path) as f:
         return json.load(f), seconds, mem, ""
 
@@ -372,20 +428,49 @@ def short(text, limit=90):
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
+def count(v):
+    return f"{v:,}" if isinstance(v, int) else ""
+
+
+def pct(v):
+    return f"{100 * v:.1f} %" if isinstance(v, float) else ""
+
+
+def table(head, lines):
+    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] +
+                     ["| " + " | ".join(cells) + " |" for cells in lines]) + "\n"
+
+
 def markdown(rows):
-    head = ["model", "tool", "intent", "size H", "elements", "nodes", "direct", "mean edge", "seconds", "peak MB",
-            "min SJ", "mean SJ", "status"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for r in rows:
-        share = r.get("direct_share")
-        cells = [r["model"], r["tool"], r.get("intent", ""), fmt(r.get("size")),
-                 f"{r['elements']:,}" if isinstance(r.get("elements"), int) else "",
-                 f"{r['nodes']:,}" if isinstance(r.get("nodes"), int) else "",
-                 f"{100 * share:.1f} %" if isinstance(share, float) else "",
-                 fmt(r.get("mean_edge_length")), fmt(r.get("seconds"), 3), fmt(r.get("peak_memory_mb"), 3),
-                 fmt(r.get("min_scaled_jacobian"), 3), fmt(r.get("mean_scaled_jacobian"), 3), short(r.get("status", ""))]
-        lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    """Three tables: every row; the ratios of the symhex rows; symhex's seconds per stage."""
+    main = table(["model", "tool", "intent", "size H", "elements", "nodes", "direct", "volume meshed", "mean edge",
+                  "seconds", "peak MB", "min SJ", "mean SJ", "status"],
+                 [[r["model"], r["tool"], r.get("intent", ""), fmt(r.get("size")), count(r.get("elements")),
+                   count(r.get("nodes")), pct(r.get("direct_share")), pct(r.get("volume_share")),
+                   fmt(r.get("mean_edge_length")), fmt(r.get("seconds"), 3), fmt(r.get("peak_memory_mb"), 3),
+                   fmt(r.get("min_scaled_jacobian"), 3), fmt(r.get("mean_scaled_jacobian"), 3),
+                   short(r.get("status", ""))] for r in rows])
+    hex_rows = [r for r in rows if r["tool"] == "symhex" and r.get("status") == "ok"]
+    ratios = table(["model", "intent", "hexes", "hex nodes", "hex mean edge", "TetGen tets @ hex mean edge",
+                    "tet nodes", "tet mean edge", "hex/tet elements", "hex/tet nodes", "hex/tet elements (edge³)",
+                    "hex / Gmsh tets @ H", "symhex mesh s", "TetGen s @ H", "mesh/TetGen s", "mesh/TetGen s @ mean edge"],
+                   [[r["model"], r["intent"], count(r.get("elements")), count(r.get("nodes")),
+                     fmt(r.get("mean_edge_length")), count(r.get("tet_elements_at_mel")), count(r.get("tet_nodes_at_mel")),
+                     fmt(r.get("tet_mean_edge_at_mel")), fmt(r.get("hex_per_tet_elements"), 3),
+                     fmt(r.get("hex_per_tet_nodes"), 3), fmt(r.get("hex_per_tet_elements_mel3"), 3),
+                     fmt(r.get("hex_per_gmsh_tet_elements"), 3), fmt(r.get("seconds"), 3),
+                     fmt(r.get("tetgen_seconds"), 3), fmt(r.get("mesh_per_tetgen_seconds"), 3),
+                     fmt(r.get("mesh_per_tetgen_seconds_at_mel"), 3)] for r in hex_rows])
+    stages = []
+    for r in hex_rows:
+        for k in (r.get("stages") or {}):
+            if k not in stages:
+                stages.append(k)
+    per_stage = table(["model", "intent"] + stages + ["wall"],
+                      [[r["model"], r["intent"]] + [fmt((r.get("stages") or {}).get(k), 3) for k in stages] +
+                       [fmt(r.get("seconds"), 3)] for r in hex_rows])
+    return (main + "\nRatios at matched mean edge length (symhex rows that meshed):\n\n" + ratios +
+            "\n`symhex mesh` seconds per stage (its report's timings; wall = the whole command):\n\n" + per_stage)
 
 
 def plot(rows, out_dir):
@@ -414,13 +499,163 @@ def plot(rows, out_dir):
         ax.set_xlabel("size H (model units)")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6)
         fig.tight_layout()
         path = os.path.join(out_dir, name)
         fig.savefig(path, dpi=120)
         plt.close(fig)
         files.append(path)
     return files
+
+
+# ----------------------------------------------------------------------------- one model
+
+def ratio(a, b):
+    return a / b if isinstance(a, (int, float)) and isinstance(b, (int, float)) and b else None
+
+
+def symhex_row(symhex, model, inputs, size, intent, work, timeout, have_mesh):
+    row = dict(model=model, tool="symhex", intent=intent, size=size, status="")
+    if not have_mesh:
+        row["status"] = "symhex mesh not available"
+        return row
+    rep, seconds, mem, why = run_symhex_json(
+        symhex, ["mesh"] + inputs + ["--size", repr(size), "--intent", intent],
+        os.path.join(work, f"mesh_{intent}_{size:.6g}"), timeout, quiet=False)
+    row.update(seconds=seconds, peak_memory_mb=mem)
+    if rep is None or "mesh" not in rep:
+        row["status"] = why or "no mesh in report"
+        return row
+    m, chk = rep["mesh"], rep.get("check") or {}
+    hexes = m.get("hexahedra")
+    share = m.get("direct_share")
+    if not isinstance(share, float) and isinstance(m.get("direct_hexahedra"), int) and hexes:
+        share = m["direct_hexahedra"] / hexes
+    timings = {k: v for k, v in (rep.get("timings") or {}).items() if isinstance(v, (int, float))}
+    unmeshed = m.get("unmeshed_cells") or []
+    row.update(elements=hexes, nodes=m.get("nodes"), direct_share=share,
+               volume_share=ratio(m.get("volume"), chk.get("input_volume")),
+               mean_edge_length=m.get("mean_edge_length"),
+               min_scaled_jacobian=m.get("min_scaled_jacobian"), mean_scaled_jacobian=chk.get("mean_scaled_jacobian"),
+               stages=timings, stage_seconds=";".join(f"{k}={v:.3g}" for k, v in timings.items()),
+               unmeshed_cells=len(unmeshed), status="ok")
+    if not hexes:
+        row["status"] = "ok, but no hexahedra"
+    return row
+
+
+def baseline_row(symhex, model, inputs, tool, size, intent, work, timeout):
+    row = dict(model=model, tool=tool, intent=intent, size=size, status="")
+    if size is None:
+        row["status"] = "no hex mean edge length (symhex mesh did not mesh)"
+        return row
+    rep, seconds, mem, why = run_symhex_json(symhex, ["baseline"] + inputs + ["--size", repr(size)],
+                                             os.path.join(work, f"{tool.replace('@', '_')}_{intent}_{size:.6g}"),
+                                             timeout)
+    row.update(seconds=seconds, peak_memory_mb=mem)
+    if rep is None:
+        row["status"] = why
+        return row
+    b = rep["baseline"]
+    row.update(elements=b["tetrahedra"], nodes=b["nodes"], mean_edge_length=b["mean_edge_length"], status="ok")
+    return row
+
+
+def fill_ratios(hex_row, tet_at_h, tet_at_mel, gmsh_tet):
+    """The ratio columns of one symhex row against the peers' rows of the same model and H."""
+    if hex_row.get("status") != "ok":
+        return
+    if tet_at_mel and str(tet_at_mel.get("status", "")).startswith("ok"):
+        tets, tmel, hmel = tet_at_mel["elements"], tet_at_mel["mean_edge_length"], hex_row["mean_edge_length"]
+        hex_row.update(tet_elements_at_mel=tets, tet_nodes_at_mel=tet_at_mel["nodes"], tet_mean_edge_at_mel=tmel,
+                       hex_per_tet_elements=ratio(hex_row["elements"], tets),
+                       hex_per_tet_nodes=ratio(hex_row["nodes"], tet_at_mel["nodes"]),
+                       mesh_per_tetgen_seconds_at_mel=ratio(hex_row["seconds"], tet_at_mel["seconds"]))
+        # TetGen's mean edge misses the requested one (it keeps and refines the input facets):
+        # its count rescaled to the hex mean edge, assuming count ~ edge^-3.
+        if isinstance(tmel, float) and isinstance(hmel, float) and tmel > 0 and hmel > 0:
+            hex_row["hex_per_tet_elements_mel3"] = ratio(hex_row["elements"], tets * (tmel / hmel) ** 3)
+    if tet_at_h and tet_at_h.get("status") == "ok":
+        hex_row.update(tetgen_seconds=tet_at_h["seconds"],
+                       mesh_per_tetgen_seconds=ratio(hex_row["seconds"], tet_at_h["seconds"]))
+    if gmsh_tet and str(gmsh_tet.get("status", "")).startswith("ok"):
+        hex_row["hex_per_gmsh_tet_elements"] = ratio(hex_row["elements"], gmsh_tet["elements"])
+
+
+def run_model(model, inputs, a, tools, intents, symhex, have_mesh, have_gmsh, out_dir, deadline):
+    """Rows of one model, every size: symhex per intent, then its peers."""
+    def stopped(row):
+        row["status"] = "skipped: suite budget (--budget) used up"
+        return row
+
+    try:
+        comps = read_components(inputs)
+        pts = np.concatenate([c[1].reshape(-1, 3) for c in comps])
+    except Exception as e:  # a model the script cannot read still gets its rows, with the reason
+        return [dict(model=model, tool=t, status=f"benchmark reader failed: {type(e).__name__}: {e}") for t in tools]
+    diagonal = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+    sizes = list(a.size) + [r * diagonal for r in (a.size_rel or ([] if a.size else [a.default_size_rel]))]
+    work = os.path.join(out_dir, "work", model)
+    os.makedirs(work, exist_ok=True)
+    comp_stls = []
+    if have_gmsh and ("gmsh-tet" in tools or "gmsh-hex" in tools):
+        for i, (name, tris) in enumerate(comps):
+            path = os.path.join(work, f"c{i}.stl")
+            write_binary_stl(path, tris)
+            comp_stls.append(path)
+    rows = []
+    for size in sizes:
+        over = lambda: deadline is not None and time.perf_counter() > deadline  # noqa: E731
+        hex_rows = []
+        if "symhex" in tools or "tetgen@hex" in tools:
+            for intent in intents:
+                row = dict(model=model, tool="symhex", intent=intent, size=size)
+                hex_rows.append(stopped(row) if over() else
+                                symhex_row(symhex, model, inputs, size, intent, work, a.timeout, have_mesh))
+        tet_at_h = None
+        if "tetgen" in tools:
+            row = dict(model=model, tool="tetgen", intent="", size=size)
+            tet_at_h = stopped(row) if over() else baseline_row(symhex, model, inputs, "tetgen", size, "", work,
+                                                                a.timeout)
+        tet_at_mel = {}
+        if "tetgen@hex" in tools:
+            done = {}
+            for hr in hex_rows:
+                mel = hr.get("mean_edge_length") if hr.get("status") == "ok" else None
+                key = f"{mel:.4g}" if isinstance(mel, float) else None
+                if key is not None and key in done:  # the same mesh size as the other intent: run once
+                    row = dict(done[key], intent=hr["intent"])
+                    row["status"] = f"{done[key]['status']} (the {done[key]['intent']} row's run: same mean edge)"
+                else:
+                    row = dict(model=model, tool="tetgen@hex", intent=hr["intent"], size=mel)
+                    row = stopped(row) if over() else baseline_row(symhex, model, inputs, "tetgen@hex", mel,
+                                                                   hr["intent"], work, a.timeout)
+                    if key is not None:
+                        done[key] = row
+                tet_at_mel[hr["intent"]] = row
+        gmsh = {}
+        for tool, hexes in (("gmsh-tet", False), ("gmsh-hex", True)):
+            if tool not in tools:
+                continue
+            row = dict(model=model, tool=tool, intent="", size=size, status="")
+            if not have_gmsh:
+                row["status"] = "gmsh not installed"
+            elif over():
+                stopped(row)
+            else:
+                got, why = run_gmsh(comp_stls, size, hexes, work, a.timeout, (pts.min(axis=0), pts.max(axis=0)))
+                if got is None:
+                    row["status"] = why
+                else:
+                    row.update(got)
+            gmsh[tool] = row
+        for hr in hex_rows:
+            fill_ratios(hr, tet_at_h, tet_at_mel.get(hr["intent"]), gmsh.get("gmsh-tet"))
+        if "symhex" in tools:
+            rows += hex_rows
+        rows += ([tet_at_h] if tet_at_h else []) + [tet_at_mel[i] for i in intents if i in tet_at_mel]
+        rows += [gmsh[t] for t in ("gmsh-tet", "gmsh-hex") if t in gmsh]
+    return rows
 
 
 # ----------------------------------------------------------------------------- main
@@ -433,9 +668,19 @@ def main():
     ap.add_argument("--size-rel", type=float, action="append", default=[])
     ap.add_argument("--size", type=float, action="append", default=[])
     ap.add_argument("--tools", default=",".join(TOOLS))
-    ap.add_argument("--timeout", type=float, default=900)
+    ap.add_argument("--timeout", type=float, default=None)
+    ap.add_argument("--budget", type=float, default=None)
     ap.add_argument("--intent", action="append", default=[], choices=["fine", "coarse"])
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--json", action="store_true")
     a = ap.parse_args()
+    if a.quick:
+        a.model = a.model or [QUICK_MODEL]
+    a.default_size_rel = QUICK_SIZE_REL if a.quick else 0.025
+    if a.timeout is None:
+        a.timeout = 120.0 if a.quick else 150.0
+    if not (a.timeout > 0):
+        sys.exit("run_benchmarks: --timeout must be positive")
     intents = a.intent or ["fine", "coarse"]
     tools = [t for t in a.tools.split(",") if t]
     for t in tools:
@@ -458,107 +703,46 @@ def main():
     if not have_gmsh:
         print("run_benchmarks: gmsh not found on PATH: gmsh rows stay empty", file=sys.stderr)
 
+    t_start = time.perf_counter()
+    deadline = t_start + a.budget if a.budget else None
     rows = []
-    writer = csv.DictWriter(sys.stdout, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
-    writer.writeheader()
-    sys.stdout.flush()
-
-    def emit(row):
-        rows.append(row)
-        writer.writerow({k: fmt(row.get(k), 6) if isinstance(row.get(k), float) else row.get(k, "") for k in COLUMNS})
+    writer = None if a.json else csv.DictWriter(sys.stdout, fieldnames=COLUMNS, extrasaction="ignore",
+                                                lineterminator="\n")
+    if writer:
+        writer.writeheader()
         sys.stdout.flush()
-
     for model, inputs in resolve_models(build, a.model):
-        comps = read_components(inputs)
-        pts = np.concatenate([c[1].reshape(-1, 3) for c in comps])
-        diagonal = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
-        sizes = list(a.size) + [r * diagonal for r in (a.size_rel or ([] if a.size else [0.025]))]
-        work = os.path.join(out_dir, "work", model)
-        os.makedirs(work, exist_ok=True)
-        comp_stls = []
-        for i, (name, tris) in enumerate(comps):
-            path = os.path.join(work, f"c{i}.stl")
-            write_binary_stl(path, tris)
-            comp_stls.append(path)
-        for size in sizes:
-            tag = f"{size:.6g}"
-            hex_mel = None
-            if "symhex" in tools or "tetgen@hex" in tools:
-                for intent in intents:
-                    row = dict(model=model, tool="symhex", intent=intent, size=size, status="")
-                    if have_mesh:
-                        rep, seconds, mem, why = run_symhex_json(
-                            symhex, ["mesh"] + inputs + ["--size", repr(size), "--intent", intent],
-                            os.path.join(work, f"mesh_{intent}_{tag}"), a.timeout)
-                        if rep is not None and "mesh" in rep:
-                            m = rep["mesh"]
-                            if hex_mel is None:
-                                hex_mel = m.get("mean_edge_length")
-                            hexes = m.get("hexahedra")
-                            direct = m.get("direct_hexahedra")
-                            timings = rep.get("timings") or {}
-                            row.update(elements=hexes, nodes=m.get("nodes"),
-                                       direct_share=(direct / hexes if isinstance(direct, int) and hexes else None),
-                                       mean_edge_length=m.get("mean_edge_length"),
-                                       seconds=seconds, peak_memory_mb=mem,
-                                       min_scaled_jacobian=m.get("min_scaled_jacobian"),
-                                       mean_scaled_jacobian=(rep.get("check") or {}).get("mean_scaled_jacobian"),
-                                       stage_seconds=";".join(f"{k}={v:.3g}" for k, v in timings.items()
-                                                              if isinstance(v, (int, float))),
-                                       status="ok")
-                        else:
-                            row["status"] = why or "no mesh in report"
-                    else:
-                        row["status"] = "symhex mesh not available"
-                    if "symhex" in tools:
-                        emit(row)
-            baseline_sizes = []
-            if "tetgen" in tools:
-                baseline_sizes.append(("tetgen", size))
-            if "tetgen@hex" in tools:
-                baseline_sizes.append(("tetgen@hex", hex_mel))
-            for tool, s in baseline_sizes:
-                row = dict(model=model, tool=tool, size=s, status="")
-                if s is None:
-                    row["status"] = "no hex mean edge length"
-                else:
-                    rep, seconds, mem, why = run_symhex_json(symhex, ["baseline"] + inputs + ["--size", repr(s)],
-                                                             os.path.join(work, f"{tool.replace('@', '_')}_{tag}"),
-                                                             a.timeout)
-                    if rep is not None:
-                        b = rep["baseline"]
-                        row.update(elements=b["tetrahedra"], nodes=b["nodes"], mean_edge_length=b["mean_edge_length"],
-                                   seconds=seconds, peak_memory_mb=mem, status="ok")
-                    else:
-                        row["status"] = why
-                emit(row)
-            for tool, hexes in (("gmsh-tet", False), ("gmsh-hex", True)):
-                if tool not in tools:
-                    continue
-                row = dict(model=model, tool=tool, size=size, status="")
-                if not have_gmsh:
-                    row["status"] = "gmsh not installed"
-                else:
-                    got, why = run_gmsh(comp_stls, size, hexes, work, a.timeout, (pts.min(axis=0), pts.max(axis=0)))
-                    if got is None:
-                        row["status"] = why
-                    else:
-                        row.update(got)
-                emit(row)
+        print(f"run_benchmarks: {model} ({time.perf_counter() - t_start:.0f} s)", file=sys.stderr)
+        for row in run_model(model, inputs, a, tools, intents, symhex, have_mesh, have_gmsh, out_dir, deadline):
+            rows.append(row)
+            if writer:
+                writer.writerow({k: fmt(row.get(k), 6) if isinstance(row.get(k), float) else row.get(k, "")
+                                 for k in COLUMNS})
+                sys.stdout.flush()
 
+    clean = [{k: row.get(k) for k in COLUMNS + ["stages"] if k in row} for row in rows]
     with open(os.path.join(out_dir, "results.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in COLUMNS})
+    meta = dict(command=" ".join([os.path.basename(sys.argv[0])] + sys.argv[1:]), seconds=time.perf_counter() - t_start,
+                timeout=a.timeout, columns=COLUMNS, rows=clean)
+    with open(os.path.join(out_dir, "results.json"), "w") as f:
+        json.dump(meta, f, indent=1)
     md = markdown(rows)
     with open(os.path.join(out_dir, "results.md"), "w") as f:
         f.write(md)
-    print()
-    print(md, end="")
+    if a.json:
+        json.dump(meta, sys.stdout, indent=1)
+        print()
+    else:
+        print()
+        print(md, end="")
     plots = plot(rows, out_dir)
-    print(f"run_benchmarks: wrote {os.path.join(out_dir, 'results.csv')}, results.md"
-          + (", " + ", ".join(os.path.basename(p) for p in plots) if plots else ""), file=sys.stderr)
+    print(f"run_benchmarks: wrote {os.path.join(out_dir, 'results.csv')}, results.json, results.md"
+          + (", " + ", ".join(os.path.basename(p) for p in plots) if plots else "")
+          + f" in {time.perf_counter() - t_start:.0f} s", file=sys.stderr)
 
 
 if __name__ == "__main__":
