@@ -423,7 +423,7 @@ def fmt(v, digits=4):
     return str(v)
 
 
-def short(text, limit=90):
+def short(text, limit=160):
     text = str(text).replace("|", "/")
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
@@ -469,6 +469,8 @@ def markdown(rows):
     per_stage = table(["model", "intent"] + stages + ["wall"],
                       [[r["model"], r["intent"]] + [fmt((r.get("stages") or {}).get(k), 3) for k in stages] +
                        [fmt(r.get("seconds"), 3)] for r in hex_rows])
+    if not hex_rows:
+        ratios = per_stage = "(no symhex row meshed)\n"
     return (main + "\nRatios at matched mean edge length (symhex rows that meshed):\n\n" + ratios +
             "\n`symhex mesh` seconds per stage (its report's timings; wall = the whole command):\n\n" + per_stage)
 
@@ -491,6 +493,9 @@ def plot(rows, out_dir):
             if isinstance(r.get(key), (int, float)) and r.get("status") == "ok" and r.get("size"):
                 tool = r["tool"] + (f" {r['intent']}" if r.get("intent") else "")
                 series.setdefault((r["model"], tool), []).append((r["size"], r[key]))
+        if not series:
+            plt.close(fig)
+            continue
         for (model, tool), pts in sorted(series.items()):
             pts.sort()
             ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=f"{model} / {tool}")
