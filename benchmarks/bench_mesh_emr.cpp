@@ -177,6 +177,7 @@ std::string quote(const std::string& s) { return "'" + s + "'"; }
 int run_symhex(const std::string& symhex, const std::string& command, const std::string& input,
                const std::vector<std::string>& extra, const std::filesystem::path& out, std::string& err, double& wall) {
   std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out.parent_path());
   const auto err_file = out.string() + ".stderr";
   std::string cmd = quote(symhex) + " " + command + " " + quote(input);
   for (const auto& e : extra) cmd += " " + e;
@@ -190,7 +191,7 @@ int run_symhex(const std::string& symhex, const std::string& command, const std:
 }
 
 void print_timings(const char* intent, const std::filesystem::path& report, const char* status) {
-  const nlohmann::json rep = nlohmann::json::parse(read_text(report));
+  const nlohmann::ordered_json rep = nlohmann::ordered_json::parse(read_text(report));  // stages in run order
   for (auto it = rep["timings"].begin(); it != rep["timings"].end(); ++it)
     if (it.value().is_number())
       std::printf("pipeline,%s,%s,%.4f,%s\n", intent, it.key().c_str(), it.value().get<double>(), status);
