@@ -268,6 +268,20 @@ def last_line(text):
     return lines[-1][:200] if lines else ""
 
 
+def gmsh_error(text):
+    """Gmsh's first error lines, without the summary block it prints after them."""
+    found = []
+    for line in text.replace("\r", "\n").splitlines():
+        if not line.startswith("Error"):
+            continue
+        what = line.split(":", 1)[1].strip() if ":" in line else line
+        if (not what or set(what) <= set("- ") or what.startswith("Mesh generation error summary")
+                or what.startswith("Check the full log") or what.split()[-1] in ("warnings", "errors")):
+            continue
+        found.append(what)
+    return "; ".join(found[:2])[:200] if found else last_line(text)
+
+
 def last_progress_stage(text):
     """The stage of symhex's last progress line on stderr ("\\rsymhex: <stage>  NN%"), or None."""
     stage = None
@@ -367,7 +381,7 @@ def run_gmsh(comp_stls, size, hexes, work, timeout, box=None):
         if status == "timeout":
             return None, f"timeout (after {total['seconds']:.0f} s, in component {i} of {len(comp_stls)})"
         if status != 0 or not os.path.exists(msh):
-            return None, f"gmsh {status} on component {i}: {last_line(err + out)}"
+            return None, f"gmsh {status} on component {i}: {gmsh_error(err + out)}"
         got = measure_msh(msh, kind, box)
         if got is None:
             return None, f"gmsh wrote no {kind} for component {i}: {last_line(err + out)}"
