@@ -10,7 +10,11 @@ For each model and each size H it runs, on the same input:
               one row per intent (run once when both intents give the same mean edge)
   gmsh-tet    Gmsh -3 (surfaces re-meshed from the STL: ClassifySurfaces + CreateGeometry,
               Mesh.MeshSizeMax = H), one Gmsh run per component, counts summed
-  gmsh-hex    the same with Mesh.SubdivisionAlgorithm = 2 (every tet split into 4 hexes)
+  gmsh-tet@hex  Gmsh -3 at H x (hex mean edge / gmsh-tet's mean edge), per intent, and one
+              more such step when its mean edge misses the hex mesh's by more than 5 %
+              (the closer run is kept; Gmsh's mean edge follows H only roughly)
+  gmsh-hex    the same as gmsh-tet with Mesh.SubdivisionAlgorithm = 2 (every tet split
+              into 4 hexes)
 and prints a CSV (stdout, and OUT/results.csv; with --json the JSON instead), writes
 OUT/results.json and a Markdown file OUT/results.md (also printed after the CSV) with three
 tables: every row; the ratios at matched mean edge length (hex/tet elements and nodes
@@ -29,7 +33,9 @@ Ratio columns (symhex rows): tet_elements_at_mel, tet_nodes_at_mel, tet_mean_edg
 counts), hex_per_tet_elements_mel3 (TetGen's count rescaled to the hex mean edge by
 (tet mean edge / hex mean edge)^3: TetGen keeps the input facets, so its mean edge misses
 the requested one), hex_per_gmsh_tet_elements (Gmsh -3 at the same H: Gmsh re-meshes and
-lands near H), tetgen_seconds (TetGen at H), mesh_per_tetgen_seconds (symhex mesh wall time
+lands near H), gmsh_tet_elements_at_mel, gmsh_tet_mean_edge_at_mel,
+hex_per_gmsh_tet_elements_at_mel, hex_per_gmsh_tet_nodes_at_mel (the gmsh-tet@hex row of
+the intent: a tet mesh whose measured mean edge is matched), tetgen_seconds (TetGen at H), mesh_per_tetgen_seconds (symhex mesh wall time
 / TetGen's at H), mesh_per_tetgen_seconds_at_mel (/ TetGen's at the hex mean edge).
 
 usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--quick] [--build BUILD] [--out DIR]
@@ -44,7 +50,8 @@ usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--quick] [--build BUILD] [
   --size-rel  H as a fraction of the model's bounding-box diagonal (default 0.025 = L/40,
               symhex baseline's default; 0.05 with --quick); repeatable, for the plots
   --size      an absolute H (model units), used for every model; repeatable
-  --tools     comma list out of symhex,tetgen,tetgen@hex,gmsh-tet,gmsh-hex (default: all)
+  --tools     comma list out of symhex,tetgen,tetgen@hex,gmsh-tet,gmsh-tet@hex,gmsh-hex
+              (default: all)
   --timeout   seconds per row before it is stopped and reported as 'timeout' (default 150;
               a Gmsh row's component runs share it)
   --budget    seconds for the whole suite: rows after it are reported as skipped
@@ -70,15 +77,18 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SHARED = os.path.normpath(os.path.join(ROOT, "..", "shared", "data"))
-TOOLS = ["symhex", "tetgen", "tetgen@hex", "gmsh-tet", "gmsh-hex"]
+TOOLS = ["symhex", "tetgen", "tetgen@hex", "gmsh-tet", "gmsh-tet@hex", "gmsh-hex"]
 COLUMNS = ["model", "tool", "intent", "size", "elements", "nodes", "direct_share", "volume_share",
            "mean_edge_length", "seconds", "peak_memory_mb", "min_scaled_jacobian", "mean_scaled_jacobian",
            # ratios, on the symhex rows only (see RATIO_COLUMNS)
            "tet_elements_at_mel", "tet_nodes_at_mel", "tet_mean_edge_at_mel", "hex_per_tet_elements",
-           "hex_per_tet_nodes", "hex_per_tet_elements_mel3", "hex_per_gmsh_tet_elements", "tetgen_seconds",
+           "hex_per_tet_nodes", "hex_per_tet_elements_mel3", "hex_per_gmsh_tet_elements",
+           "gmsh_tet_elements_at_mel", "gmsh_tet_mean_edge_at_mel", "hex_per_gmsh_tet_elements_at_mel",
+           "hex_per_gmsh_tet_nodes_at_mel", "tetgen_seconds",
            "mesh_per_tetgen_seconds", "mesh_per_tetgen_seconds_at_mel",
            "stage_seconds", "unmeshed_cells", "status"]
 RATIO_COLUMNS = COLUMNS[COLUMNS.index("tet_elements_at_mel"):COLUMNS.index("stage_seconds")]
+MATCH_REL = 0.05  # gmsh-tet@hex: a mean edge within 5 % of the hex mesh's is matched
 QUICK_MODEL = "hub_casing"  # the smallest bundled assembly TetGen meshes in seconds (its facets are wide)
 QUICK_SIZE_REL = 0.05       # L/20
 
@@ -467,12 +477,15 @@ def markdown(rows):
     hex_rows = [r for r in rows if r["tool"] == "symhex" and r.get("status") == "ok"]
     ratios = table(["model", "intent", "hexes", "hex nodes", "hex mean edge", "TetGen tets @ hex mean edge",
                     "tet nodes", "tet mean edge", "hex/tet elements", "hex/tet nodes", "hex/tet elements (edge³)",
-                    "hex / Gmsh tets @ H", "symhex mesh s", "TetGen s @ H", "mesh/TetGen s", "mesh/TetGen s @ mean edge"],
+                    "hex / Gmsh tets @ H", "Gmsh tets @ hex mean edge", "Gmsh tet mean edge", "hex/Gmsh elements",
+                    "hex/Gmsh nodes", "symhex mesh s", "TetGen s @ H", "mesh/TetGen s", "mesh/TetGen s @ mean edge"],
                    [[r["model"], r["intent"], count(r.get("elements")), count(r.get("nodes")),
                      fmt(r.get("mean_edge_length")), count(r.get("tet_elements_at_mel")), count(r.get("tet_nodes_at_mel")),
                      fmt(r.get("tet_mean_edge_at_mel")), fmt(r.get("hex_per_tet_elements"), 3),
                      fmt(r.get("hex_per_tet_nodes"), 3), fmt(r.get("hex_per_tet_elements_mel3"), 3),
-                     fmt(r.get("hex_per_gmsh_tet_elements"), 3), fmt(r.get("seconds"), 3),
+                     fmt(r.get("hex_per_gmsh_tet_elements"), 3), count(r.get("gmsh_tet_elements_at_mel")),
+                     fmt(r.get("gmsh_tet_mean_edge_at_mel")), fmt(r.get("hex_per_gmsh_tet_elements_at_mel"), 3),
+                     fmt(r.get("hex_per_gmsh_tet_nodes_at_mel"), 3), fmt(r.get("seconds"), 3),
                      fmt(r.get("tetgen_seconds"), 3), fmt(r.get("mesh_per_tetgen_seconds"), 3),
                      fmt(r.get("mesh_per_tetgen_seconds_at_mel"), 3)] for r in hex_rows])
     stages = []
@@ -580,7 +593,7 @@ def baseline_row(symhex, model, inputs, tool, size, intent, work, timeout):
     return row
 
 
-def fill_ratios(hex_row, tet_at_h, tet_at_mel, gmsh_tet):
+def fill_ratios(hex_row, tet_at_h, tet_at_mel, gmsh_tet, gmsh_at_mel=None):
     """The ratio columns of one symhex row against the peers' rows of the same model and H."""
     if hex_row.get("status") != "ok":
         return
@@ -599,6 +612,11 @@ def fill_ratios(hex_row, tet_at_h, tet_at_mel, gmsh_tet):
                        mesh_per_tetgen_seconds=ratio(hex_row["seconds"], tet_at_h["seconds"]))
     if gmsh_tet and str(gmsh_tet.get("status", "")).startswith("ok"):
         hex_row["hex_per_gmsh_tet_elements"] = ratio(hex_row["elements"], gmsh_tet["elements"])
+    if gmsh_at_mel and str(gmsh_at_mel.get("status", "")).startswith("ok"):
+        hex_row.update(gmsh_tet_elements_at_mel=gmsh_at_mel["elements"],
+                       gmsh_tet_mean_edge_at_mel=gmsh_at_mel["mean_edge_length"],
+                       hex_per_gmsh_tet_elements_at_mel=ratio(hex_row["elements"], gmsh_at_mel["elements"]),
+                       hex_per_gmsh_tet_nodes_at_mel=ratio(hex_row["nodes"], gmsh_at_mel["nodes"]))
 
 
 def run_model(model, inputs, a, tools, intents, symhex, have_mesh, have_gmsh, out_dir, deadline):
@@ -617,7 +635,7 @@ def run_model(model, inputs, a, tools, intents, symhex, have_mesh, have_gmsh, ou
     work = os.path.join(out_dir, "work", model)
     os.makedirs(work, exist_ok=True)
     comp_stls = []
-    if have_gmsh and ("gmsh-tet" in tools or "gmsh-hex" in tools):
+    if have_gmsh and any(t.startswith("gmsh") for t in tools):
         for i, (name, tris) in enumerate(comps):
             path = os.path.join(work, f"c{i}.stl")
             write_binary_stl(path, tris)
@@ -653,8 +671,9 @@ def run_model(model, inputs, a, tools, intents, symhex, have_mesh, have_gmsh, ou
                         done[key] = row
                 tet_at_mel[hr["intent"]] = row
         gmsh = {}
+        box = (pts.min(axis=0), pts.max(axis=0))
         for tool, hexes in (("gmsh-tet", False), ("gmsh-hex", True)):
-            if tool not in tools:
+            if tool not in tools and not (tool == "gmsh-tet" and "gmsh-tet@hex" in tools):
                 continue
             row = dict(model=model, tool=tool, intent="", size=size, status="")
             if not have_gmsh:
@@ -662,18 +681,55 @@ def run_model(model, inputs, a, tools, intents, symhex, have_mesh, have_gmsh, ou
             elif over():
                 stopped(row)
             else:
-                got, why = run_gmsh(comp_stls, size, hexes, work, a.timeout, (pts.min(axis=0), pts.max(axis=0)))
+                got, why = run_gmsh(comp_stls, size, hexes, work, a.timeout, box)
                 if got is None:
                     row["status"] = why
                 else:
                     row.update(got)
             gmsh[tool] = row
+        gmsh_at_mel = {}
+        if "gmsh-tet@hex" in tools:
+            done = {}
+            g = gmsh.get("gmsh-tet") or {}
+            for hr in hex_rows:
+                row = dict(model=model, tool="gmsh-tet@hex", intent=hr["intent"], status="")
+                mel = hr.get("mean_edge_length") if hr.get("status") == "ok" else None
+                if not isinstance(mel, float):
+                    row["status"] = "no hex mean edge length (symhex mesh did not mesh)"
+                elif not str(g.get("status", "")).startswith("ok"):
+                    row["status"] = "no gmsh-tet mean edge at H to scale from"
+                else:
+                    h = size * mel / g["mean_edge_length"]
+                    key = f"{h:.4g}"
+                    row["size"] = h
+                    if key in done:
+                        row = dict(done[key], intent=hr["intent"])
+                        row["status"] = f"{done[key]['status']} (the {done[key]['intent']} row's run: same mean edge)"
+                    elif over():
+                        stopped(row)
+                    else:
+                        got, why = run_gmsh(comp_stls, h, False, work, a.timeout, box)
+                        if got is not None and abs(got["mean_edge_length"] / mel - 1) > MATCH_REL and not over():
+                            # a second step from the first one's mean edge; the closer one is kept
+                            h2 = h * mel / got["mean_edge_length"]
+                            got2, _ = run_gmsh(comp_stls, h2, False, work, a.timeout, box)
+                            if got2 is not None and (abs(got2["mean_edge_length"] / mel - 1) <
+                                                     abs(got["mean_edge_length"] / mel - 1)):
+                                got, row["size"] = got2, h2
+                        if got is None:
+                            row["status"] = why
+                        else:
+                            row.update(got)
+                        done[key] = row
+                gmsh_at_mel[hr["intent"]] = row
         for hr in hex_rows:
-            fill_ratios(hr, tet_at_h, tet_at_mel.get(hr["intent"]), gmsh.get("gmsh-tet"))
+            fill_ratios(hr, tet_at_h, tet_at_mel.get(hr["intent"]), gmsh.get("gmsh-tet"), gmsh_at_mel.get(hr["intent"]))
         if "symhex" in tools:
             rows += hex_rows
         rows += ([tet_at_h] if tet_at_h else []) + [tet_at_mel[i] for i in intents if i in tet_at_mel]
-        rows += [gmsh[t] for t in ("gmsh-tet", "gmsh-hex") if t in gmsh]
+        rows += [gmsh[t] for t in ("gmsh-tet",) if t in gmsh and t in tools]
+        rows += [gmsh_at_mel[i] for i in intents if i in gmsh_at_mel]
+        rows += [gmsh[t] for t in ("gmsh-hex",) if t in gmsh]
     return rows
 
 

@@ -44,11 +44,11 @@ TEST_CASE("run_benchmarks --quick: hub_casing rows of every tool with ratios", "
   for (const char* c : {"elements", "nodes", "direct_share", "mean_edge_length", "seconds", "peak_memory_mb",
                         "min_scaled_jacobian", "mean_scaled_jacobian", "stage_seconds", "status", "tet_elements_at_mel",
                         "hex_per_tet_elements", "hex_per_tet_nodes", "mesh_per_tetgen_seconds",
-                        "mesh_per_tetgen_seconds_at_mel"})
+                        "mesh_per_tetgen_seconds_at_mel", "hex_per_gmsh_tet_elements_at_mel"})
     CHECK(std::find(columns.begin(), columns.end(), c) != columns.end());
   const Json& rows = res.at("rows");
-  // symhex fine + coarse, tetgen, tetgen@hex fine + coarse, gmsh-tet, gmsh-hex
-  CHECK(rows.size() == 7);
+  // symhex fine + coarse, tetgen, tetgen@hex fine + coarse, gmsh-tet, gmsh-tet@hex fine + coarse, gmsh-hex
+  CHECK(rows.size() == 9);
   for (const char* intent : {"fine", "coarse"}) {
     INFO(intent);
     const Json* hex = find_row(rows, "symhex", intent);
@@ -80,6 +80,15 @@ TEST_CASE("run_benchmarks --quick: hub_casing rows of every tool with ratios", "
     CHECK(hex->at("hex_per_tet_nodes").get<double>() ==
           Approx(double(hex->at("nodes").get<long>()) / tet->at("nodes").get<long>()));
     CHECK(hex->at("hex_per_tet_elements_mel3").get<double>() > 0);
+    const Json* gmsh_mel = find_row(rows, "gmsh-tet@hex", intent);
+    REQUIRE(gmsh_mel != nullptr);
+    REQUIRE(starts_with_ok(*gmsh_mel));
+    CHECK(gmsh_mel->at("elements").get<long>() > 0);
+    CHECK(hex->at("gmsh_tet_elements_at_mel") == gmsh_mel->at("elements"));
+    CHECK(hex->at("hex_per_gmsh_tet_nodes_at_mel").get<double>() ==
+          Approx(double(hex->at("nodes").get<long>()) / gmsh_mel->at("nodes").get<long>()));
+    // Gmsh re-meshes: its mean edge comes near the hex mesh's (TetGen's need not).
+    CHECK(gmsh_mel->at("mean_edge_length").get<double>() == Approx(mel).epsilon(0.3));
     const Json* at_h = find_row(rows, "tetgen", "");
     REQUIRE(at_h != nullptr);
     REQUIRE(at_h->value("status", "") == "ok");
