@@ -77,7 +77,13 @@ def main():
                         "mean_edge_length": m.get("mean_edge_length"),
                         "min_scaled_jacobian": m.get("min_scaled_jacobian"), "seconds": seconds}
         h = m.get("hexahedra") or 0
-        rows[intent]["direct_share"] = (m.get("direct_hexahedra") or 0) / h if h else None
+        # the paper's share: the profiles' quads (revolved) plus the hexes meshed directly
+        rows[intent]["direct_share"] = m.get("direct_share") if isinstance(m.get("direct_share"), float) else (
+            (m.get("direct_hexahedra") or 0) / h if h else None)
+        chk = rep.get("check") or {}
+        vol, vin = m.get("volume"), chk.get("input_volume")
+        rows[intent]["volume_share"] = vol / vin if isinstance(vol, (int, float)) and vin else None
+        rows[intent]["unmeshed_cells"] = len(m.get("unmeshed_cells") or [])
         rep_b, sec_b, _, why_b = rb.run_symhex_json(symhex, ["baseline", model, "--size", repr(m["mean_edge_length"])],
                                                     os.path.join(out, f"baseline_{intent}"), a.timeout)
         if rep_b is not None:
@@ -107,6 +113,9 @@ def main():
                  f"{count(get('coarse', 'nodes'))} | {PAPER['coarse']['nodes']:,} |")
     lines.append(f"| generated directly | {pct(get('fine', 'direct_share'))} | 7 % (all-solid), 2.5 % (mixed) | "
                  f"{pct(get('coarse', 'direct_share'))} | 18 % |")
+    lines.append(f"| input volume meshed (cells left out) | {pct(get('fine', 'volume_share'))} "
+                 f"({get('fine', 'unmeshed_cells')}) | 100 % | {pct(get('coarse', 'volume_share'))} "
+                 f"({get('coarse', 'unmeshed_cells')}) | 100 % |")
     lines.append(f"| mean edge length | {rb.fmt(get('fine', 'mean_edge_length'))} | | "
                  f"{rb.fmt(get('coarse', 'mean_edge_length'))} | |")
     lines.append(f"| TetGen tets at that mean edge | {count(get('fine', 'tets'))} | 110,000 | "
