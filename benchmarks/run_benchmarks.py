@@ -52,7 +52,7 @@ usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--quick] [--build BUILD] [
   --size      an absolute H (model units), used for every model; repeatable
   --tools     comma list out of symhex,tetgen,tetgen@hex,gmsh-tet,gmsh-tet@hex,gmsh-hex
               (default: all)
-  --timeout   seconds per row before it is stopped and reported as 'timeout' (default 150;
+  --timeout   seconds per run before it is stopped and reported as 'timeout' (default 120;
               a Gmsh row's component runs share it)
   --budget    seconds for the whole suite: rows after it are reported as skipped
   --intent    simulation intents of the symhex rows (repeatable; default fine and coarse)
@@ -64,6 +64,7 @@ import io
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import struct
@@ -542,6 +543,12 @@ def plot(rows, out_dir):
 
 # ----------------------------------------------------------------------------- one model
 
+def failed_before_intent(status):
+    """True for a symhex mesh failure in a stage before decompose (read, classify, meridian)."""
+    m = re.search(r"\(in stage ([a-z]+)", status)
+    return (not status.startswith("ok") and m is not None and m.group(1) in ("read", "classify", "meridian"))
+
+
 def ratio(a, b):
     return a / b if isinstance(a, (int, float)) and isinstance(b, (int, float)) and b else None
 
@@ -647,6 +654,13 @@ def run_model(model, inputs, a, tools, intents, symhex, have_mesh, have_gmsh, ou
         if "symhex" in tools or "tetgen@hex" in tools:
             for intent in intents:
                 row = dict(model=model, tool="symhex", intent=intent, size=size)
+                first = hex_rows[0] if hex_rows else None
+                if first and failed_before_intent(first.get("status", "")):
+                    # the intent is first used by decompose: an earlier failure repeats as it was
+                    row.update(first, intent=intent, status=f"{first['status']} (the {first['intent']} run's: "
+                                                            f"it failed before the intent is used)")
+                    hex_rows.append(row)
+                    continue
                 hex_rows.append(stopped(row) if over() else
                                 symhex_row(symhex, model, inputs, size, intent, work, a.timeout, have_mesh))
         tet_at_h = None
@@ -753,7 +767,7 @@ def main():
         a.model = a.model or [QUICK_MODEL]
     a.default_size_rel = QUICK_SIZE_REL if a.quick else 0.025
     if a.timeout is None:
-        a.timeout = 120.0 if a.quick else 150.0
+        a.timeout = 120.0
     if not (a.timeout > 0):
         sys.exit("run_benchmarks: --timeout must be positive")
     intents = a.intent or ["fine", "coarse"]
