@@ -83,3 +83,28 @@ TEST_CASE("symhex interfaces exit codes", "[interfaces][cli]") {
     CHECK(r.err.find("'casing'") != std::string::npos);
   }
 }
+
+// Determinism (the Nef path once chained its loops in the order of handle addresses): two runs
+// give the same report.json (timings and output paths aside) and the same imprinted.vtp, byte
+// for byte.
+TEST_CASE("symhex interfaces on hub_casing twice: identical report.json and imprinted.vtp", "[interfaces][cli]") {
+  std::string reports[2], vtps[2];
+  for (int k = 0; k < 2; ++k) {
+    const auto dir = test::fresh_dir(k == 0 ? "cmd_if_twice_a" : "cmd_if_twice_b");
+    const auto r = test::run_symhex({"interfaces", test::bundled_example("hub_casing.obj").string(), "--axis",
+                                     "0,0,0,0,0,1", "--out", dir.string(), "--quiet"});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    Json report = Json::parse(test::read_text(dir / "report.json"));
+    REQUIRE(report["interfaces"].size() == 1);
+    CHECK(report["interfaces"][0]["method"] == "nef");  // the path that used address-keyed maps
+    CHECK(report["interfaces"][0]["imprints"].size() > 0);
+    report.erase("timings");
+    report.erase("files");
+    reports[k] = report.dump(1);
+    vtps[k] = test::read_text(dir / "imprinted.vtp");
+  }
+  CHECK(reports[0] == reports[1]);
+  CHECK(vtps[0].size() == vtps[1].size());
+  CHECK(vtps[0] == vtps[1]);
+}

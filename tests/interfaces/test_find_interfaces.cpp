@@ -7,6 +7,7 @@
 #include "models/models.h"
 #include "support/test_support.h"
 #include "symhex/classify/classify_assembly.h"
+#include "interfaces/interfaces_detail.h"
 #include "symhex/core/error.h"
 #include "symhex/interfaces/find_interfaces.h"
 #include "symhex/io/read_assembly.h"
@@ -237,4 +238,64 @@ TEST_CASE("blade roots in rim slots: cyclic-cyclic of equal orders", "[interface
   CHECK(i.area == Approx(n * (2 * 10 * 20 + cells * chord(80, div) * 20)).epsilon(1e-9));
   CHECK(i.loops_per_sector == 1);
   CHECK(i.patches_per_sector == 1);
+}
+
+// A plate with 6 holes (r 5, 24 facets) at radius 40 about the axis; the hole at θ = 0 holds
+// `pin` (or has `column` under it).
+namespace {
+m::Polygon2 plate_with_holes() {
+  m::Polygon2 region;
+  region.outer = m::make_regular_polygon({0, 0}, 60, 120);
+  region.holes.push_back(m::make_regular_polygon({0, 0}, 15, 120));
+  for (int j = 0; j < 6; ++j) {
+    const double t = m::division_angle(j, 6);
+    region.holes.push_back(m::make_regular_polygon({40 * std::cos(t), 40 * std::sin(t)}, 5, 24));
+  }
+  return region;
+}
+}  // namespace
+
+TEST_CASE("tolerant contact off the axis: a 36-facet pin in a 24-facet hole of a flange", "[interfaces]") {
+  // The facets' span about the global axis is ~0.02 rad, their normals differ by up to
+  // π/24 + π/36: the normal tolerance must come from the facets' own (smooth-neighbour) angles.
+  const TriangleMesh pin = m::translate(m::make_cylinder(5, 0, 10, 36, 0.3), {40, 0, 0});
+  const Run r = run({{"plate", "", 0, m::extrude_polygon(plate_with_holes(), 0, 10)}, {"pin", "", 0, pin}},
+                    InterfaceMethod::kPredicates);
+  const auto three = of_method(r.result, true);
+  REQUIRE(three.size() == 1);
+  const Interface3D& i = *three[0];
+  CHECK(i.components == std::array<std::int32_t, 2>{0, 1});
+  CHECK_FALSE(i.exact);
+  // The hole wall (side 0's triangles): 24 chords of r 5, 10 high; within 1 % of 2π r h.
+  CHECK(i.area == Approx(24 * chord(5, 24) * 10).epsilon(1e-2));
+  CHECK(i.area == Approx(2 * M_PI * 5 * 10).epsilon(1e-2));
+  CHECK(i.max_deviation_abs <= r.result.contact_tolerance_abs + 2 * 5 * (1 - std::cos(M_PI / 24)));
+}
+
+TEST_CASE("faces meeting along an edge only: a column's end under a hole of its radius is no interface", "[interfaces]") {
+  // As presse_asm's columns under the top plate: the 36-gon end disc and the 24-gon hole
+  // overlap in slivers (narrower than the chord sagitta) that are no contact.
+  const TriangleMesh column = m::translate(m::make_cylinder(5, -30, 0, 36, 0.3), {40, 0, 0});
+  const Run r = run({{"plate", "", 0, m::extrude_polygon(plate_with_holes(), 0, 10)}, {"column", "", 0, column}},
+                    InterfaceMethod::kPredicates);
+  CHECK(of_method(r.result, true).empty());
+  bool noted = false;
+  for (const auto& n : r.result.notes) noted = noted || n.find("narrower than the contact tolerance") != std::string::npos;
+  CHECK(noted);
+}
+
+TEST_CASE("chain_segments: open chains from odd vertices first, then cycles, by vertex id", "[interfaces]") {
+  // A path 0-1-2, a cycle 3-4-5, and a vertex 11 of degree 3.
+  const std::vector<std::pair<std::int32_t, std::int32_t>> edges = {{4, 5}, {1, 2}, {3, 4}, {11, 13}, {0, 1},
+                                                                    {10, 11}, {5, 3}, {11, 12}};
+  const auto chains = detail::chain_segments(edges);
+  REQUIRE(chains.size() == 4);
+  CHECK(chains[0].vertices == std::vector<std::int32_t>{0, 1, 2});
+  CHECK_FALSE(chains[0].closed);
+  CHECK(chains[1].vertices == std::vector<std::int32_t>{10, 11, 13});
+  CHECK_FALSE(chains[1].closed);
+  CHECK(chains[2].vertices == std::vector<std::int32_t>{11, 12});
+  CHECK(chains[3].vertices == std::vector<std::int32_t>{4, 5, 3});
+  CHECK(chains[3].closed);
+  CHECK(detail::chain_segments({}).empty());
 }

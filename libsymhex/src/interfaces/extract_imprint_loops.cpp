@@ -1,6 +1,6 @@
 // Boundary loops of a union of convex pieces: vertices welded on a grid, edges counted,
 // T-junctions split (a long edge of one piece against two short edges of its neighbours),
-// edges used once chained into loops.
+// edges used once chained into loops (chain_segments, shared with the Nef path).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -44,6 +44,49 @@ struct Welder {
 };
 
 }  // namespace
+
+std::vector<SegmentChain> chain_segments(const std::vector<std::pair<std::int32_t, std::int32_t>>& edges) {
+  std::vector<SegmentChain> out;
+  std::int32_t n = 0;
+  for (const auto& [u, v] : edges) n = std::max({n, u + 1, v + 1});
+  std::vector<std::vector<std::int32_t>> adjacency(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    adjacency[edges[i].first].push_back(static_cast<std::int32_t>(i));
+    adjacency[edges[i].second].push_back(static_cast<std::int32_t>(i));
+  }
+  std::vector<bool> used(edges.size(), false);
+  auto walk = [&](std::int32_t e, std::int32_t start) {
+    SegmentChain c;
+    c.vertices.push_back(start);
+    std::int32_t v = start;
+    while (true) {
+      used[e] = true;
+      const std::int32_t next = edges[e].first == v ? edges[e].second : edges[e].first;
+      if (next == start) {
+        c.closed = true;
+        break;
+      }
+      c.vertices.push_back(next);
+      v = next;
+      std::int32_t found = -1;
+      for (std::int32_t f : adjacency[v])
+        if (!used[f]) {
+          found = f;
+          break;
+        }
+      if (found < 0) break;
+      e = found;
+    }
+    out.push_back(std::move(c));
+  };
+  for (std::int32_t v = 0; v < n; ++v)
+    if (adjacency[v].size() % 2 == 1)
+      for (std::int32_t e : adjacency[v])
+        if (!used[e]) walk(e, v);
+  for (std::size_t i = 0; i < edges.size(); ++i)
+    if (!used[i]) walk(static_cast<std::int32_t>(i), edges[i].first);
+  return out;
+}
 
 PieceLoops extract_imprint_loops(const std::vector<std::vector<Vec3>>& polygons, double weld_abs) {
   PieceLoops out;
@@ -89,23 +132,44 @@ PieceLoops extract_imprint_loops(const std::vector<std::vector<Vec3>>& polygons,
   for (const auto& e : once) { ends.push_back(e.first); ends.push_back(e.second); }
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  std::sort(ends.begin(), ends.end(), [&](int x, int y) { return w.points[x].x < w.points[y].x; });
+  // The endpoints in a uniform grid of about the mean edge length (a sort along one
+  // coordinate made this quadratic on a cylinder, whose points share every x range).
+  double mean_len = 0;
+  for (const auto& e : once) mean_len += distance(w.points[e.first], w.points[e.second]);
+  const double gcell = std::max(w.cell, once.empty() ? w.cell : mean_len / static_cast<double>(once.size()));
+  auto gkey = [](std::int64_t i, std::int64_t j, std::int64_t k) { return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791); };
+  std::unordered_map<std::int64_t, std::vector<int>> grid;  // lookups only
+  for (int id : ends) {
+    const Vec3& q = w.points[id];
+    grid[gkey(std::llround(std::floor(q.x / gcell)), std::llround(std::floor(q.y / gcell)),
+              std::llround(std::floor(q.z / gcell)))]
+        .push_back(id);
+  }
   std::map<std::pair<int, int>, int> split_count;
   for (const auto& e : once) {
     const Vec3 p = w.points[e.first], q = w.points[e.second];
-    const double lo = std::min(p.x, q.x) - w.cell, hi = std::max(p.x, q.x) + w.cell;
-    auto it = std::lower_bound(ends.begin(), ends.end(), lo, [&](int id, double x) { return w.points[id].x < x; });
     const Vec3 d = q - p;
     const double len2 = squared_norm(d);
     std::vector<std::pair<double, int>> on;
-    for (; it != ends.end() && w.points[*it].x <= hi; ++it) {
-      const int id = *it;
-      if (id == e.first || id == e.second) continue;
-      const double t = dot(w.points[id] - p, d) / len2;
-      if (t <= 0 || t >= 1) continue;
-      if (distance(p + d * t, w.points[id]) <= w.cell) on.emplace_back(t, id);
+    std::int64_t lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::llround(std::floor((std::min(p[c], q[c]) - w.cell) / gcell));
+      hi[c] = std::llround(std::floor((std::max(p[c], q[c]) + w.cell) / gcell));
     }
+    for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+        for (std::int64_t k = lo[2]; k <= hi[2]; ++k) {
+          const auto it = grid.find(gkey(i, j, k));
+          if (it == grid.end()) continue;
+          for (const int id : it->second) {
+            if (id == e.first || id == e.second) continue;
+            const double t = dot(w.points[id] - p, d) / len2;
+            if (t <= 0 || t >= 1) continue;
+            if (distance(p + d * t, w.points[id]) <= w.cell) on.emplace_back(t, id);
+          }
+        }
     std::sort(on.begin(), on.end());
+    on.erase(std::unique(on.begin(), on.end()), on.end());  // a cell seen twice (hash collision)
     int prev = e.first;
     on.emplace_back(1.0, e.second);
     for (const auto& [t, id] : on) {
@@ -123,45 +187,34 @@ PieceLoops extract_imprint_loops(const std::vector<std::vector<Vec3>>& polygons,
   std::vector<std::pair<int, int>> boundary;
   for (const auto& [e, c] : split_count)
     if (c % 2 == 1) boundary.push_back(e);
-  // Patches.
-  std::vector<int> roots;
-  for (std::size_t p = 0; p < ids.size(); ++p)
-    if (ids[p].size() >= 3) roots.push_back(pieces.find(static_cast<int>(p)));
-  std::sort(roots.begin(), roots.end());
-  out.patches = static_cast<int>(std::unique(roots.begin(), roots.end()) - roots.begin());
-  // Chain the boundary.
-  std::map<int, std::vector<int>> adjacency;  // vertex -> boundary edge indices
-  for (std::size_t i = 0; i < boundary.size(); ++i) {
-    adjacency[boundary[i].first].push_back(static_cast<int>(i));
-    adjacency[boundary[i].second].push_back(static_cast<int>(i));
-  }
-  std::vector<bool> used(boundary.size(), false);
-  auto walk = [&](int start_edge, int start_vertex) {
-    std::vector<Vec3> line{w.points[start_vertex]};
-    int e = start_edge, v = start_vertex;
-    bool closed = false;
-    while (true) {
-      used[e] = true;
-      const int next = boundary[e].first == v ? boundary[e].second : boundary[e].first;
-      if (next == start_vertex) { closed = true; break; }
-      line.push_back(w.points[next]);
-      v = next;
-      int found = -1;
-      for (int f : adjacency[v])
-        if (!used[f]) { found = f; break; }
-      if (found < 0) break;
-      e = found;
+  // Patches, in the order of their first piece.
+  std::vector<int> patch_of_root(polygons.size(), -1);
+  out.piece_patch.assign(polygons.size(), -1);
+  for (std::size_t p = 0; p < ids.size(); ++p) {
+    if (ids[p].size() < 3) continue;
+    const int root = pieces.find(static_cast<int>(p));
+    if (patch_of_root[root] < 0) {
+      patch_of_root[root] = out.patches++;
+      out.patch_area.push_back(0);
+      out.patch_perimeter.push_back(0);
     }
+    out.piece_patch[p] = patch_of_root[root];
+    const auto& poly = polygons[p];
+    Vec3 s{0, 0, 0};
+    for (std::size_t i = 0; i < poly.size(); ++i) s += cross(poly[i], poly[(i + 1) % poly.size()]);
+    out.patch_area[out.piece_patch[p]] += 0.5 * norm(s);
+  }
+  for (const auto& [u, v] : boundary) {
+    const int p = first_piece[u] >= 0 ? out.piece_patch[first_piece[u]] : -1;
+    if (p >= 0) out.patch_perimeter[p] += distance(w.points[u], w.points[v]);
+  }
+  for (const SegmentChain& c : chain_segments(boundary)) {
+    std::vector<Vec3> line;
+    line.reserve(c.vertices.size());
+    for (int v : c.vertices) line.push_back(w.points[v]);
     out.polylines.push_back(std::move(line));
-    out.closed.push_back(closed);
-  };
-  // Open chains first (from vertices of odd degree), then cycles.
-  for (const auto& [v, es] : adjacency)
-    if (es.size() % 2 == 1)
-      for (int e : es)
-        if (!used[e]) walk(e, v);
-  for (std::size_t i = 0; i < boundary.size(); ++i)
-    if (!used[i]) walk(static_cast<int>(i), boundary[i].first);
+    out.closed.push_back(c.closed);
+  }
   out.loops = static_cast<int>(out.polylines.size());
   return out;
 }

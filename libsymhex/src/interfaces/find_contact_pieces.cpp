@@ -11,7 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <map>
 
 #include "detail/to_surface_mesh.h"
 #include "interfaces/interfaces_detail.h"
@@ -74,16 +74,22 @@ struct Frame2 {
 PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, const PredicateParams& params) {
   PredicateResult result;
   if (a.triangles.empty() || b.triangles.empty()) return result;
-  auto sagitta = [](double r, double span) { return r * (1 - std::cos(std::min(span, M_PI / 2) / 2)); };
+  // A facet's chord sagitta: about the global axis from its angular span, and about its own
+  // surface from the dihedral angles to its smooth neighbours (off-axis cylinders).
+  auto sagitta = [](const ContactSide& s, std::size_t i) {
+    const double axial = s.r_max[i] * (1 - std::cos(std::min(s.span_rad[i], M_PI / 2) / 2));
+    return i < s.facet_sagitta.size() ? std::max(axial, s.facet_sagitta[i]) : axial;
+  };
+  auto facet_angle = [](const ContactSide& s, std::size_t i) {
+    return i < s.facet_rad.size() ? std::max(s.span_rad[i], s.facet_rad[i]) : s.span_rad[i];
+  };
   std::vector<Box> boxes_a, boxes_b;
   boxes_a.reserve(a.triangles.size());
   boxes_b.reserve(b.triangles.size());
   for (std::size_t i = 0; i < a.triangles.size(); ++i)
-    boxes_a.push_back(make_box(corners(*a.mesh, a.triangles[i]),
-                               0.5 * params.contact_abs + sagitta(a.r_max[i], a.span_rad[i]), i));
+    boxes_a.push_back(make_box(corners(*a.mesh, a.triangles[i]), 0.5 * params.contact_abs + sagitta(a, i), i));
   for (std::size_t i = 0; i < b.triangles.size(); ++i)
-    boxes_b.push_back(make_box(corners(*b.mesh, b.triangles[i]),
-                               0.5 * params.contact_abs + sagitta(b.r_max[i], b.span_rad[i]), i));
+    boxes_b.push_back(make_box(corners(*b.mesh, b.triangles[i]), 0.5 * params.contact_abs + sagitta(b, i), i));
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
                            [&](const Box& x, const Box& y) { pairs.emplace_back(x.info(), y.info()); });
@@ -98,8 +104,9 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     if (squared_norm(na_raw) == 0 || squared_norm(nb_raw) == 0) continue;
     const Vec3 na = normalized(na_raw), nb = normalized(nb_raw);
     const double d = dot(na, nb);
-    const double ntol = std::clamp(0.5 * (a.span_rad[ia] + b.span_rad[ib]), params.min_normal_rad, params.max_normal_rad);
-    const double tol = params.contact_abs + sagitta(a.r_max[ia], a.span_rad[ia]) + sagitta(b.r_max[ib], b.span_rad[ib]);
+    const double ntol =
+        std::clamp(0.5 * (facet_angle(a, ia) + facet_angle(b, ib)), params.min_normal_rad, params.max_normal_rad);
+    const double tol = params.contact_abs + sagitta(a, ia) + sagitta(b, ib);
     auto crossing = [&] {
       // Only a triangle reaching through the other's plane deeper than the tolerance can
       // witness a penetration; touching pairs (the common case) skip the exact test.
@@ -166,9 +173,48 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
   return result;
 }
 
+std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const TriangleMesh& a, const TriangleMesh& b,
+                                                                  double contact_abs) {
+  std::vector<std::pair<std::int32_t, std::int32_t>> out;
+  if (a.triangles.empty() || b.triangles.empty()) return out;
+  std::vector<Box> boxes_a, boxes_b;
+  boxes_a.reserve(a.triangles.size());
+  boxes_b.reserve(b.triangles.size());
+  for (std::size_t t = 0; t < a.triangles.size(); ++t) boxes_a.push_back(make_box(corners(a, static_cast<std::int32_t>(t)), 0, t));
+  for (std::size_t t = 0; t < b.triangles.size(); ++t) boxes_b.push_back(make_box(corners(b, static_cast<std::int32_t>(t)), 0, t));
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
+                           [&](const Box& x, const Box& y) { pairs.emplace_back(x.info(), y.info()); });
+  std::sort(pairs.begin(), pairs.end());
+  const K::Do_intersect_3 do_intersect;
+  // Only a triangle reaching through the other's plane deeper than the tolerance can witness
+  // a penetration; touching pairs (the common case) skip the exact test.
+  auto deep = [&](const std::array<Vec3, 3>& q, const std::array<Vec3, 3>& p) {
+    const Vec3 nr = cross(p[1] - p[0], p[2] - p[0]);
+    const double len = norm(nr);
+    if (len == 0) return false;
+    double lo = 0, hi = 0;
+    for (const Vec3& v : q) {
+      const double s = dot(v - p[0], nr) / len;
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    return lo < 0 && hi > 0 && std::max(hi, -lo) > contact_abs;
+  };
+  for (const auto& [ia, ib] : pairs) {
+    const auto pa = corners(a, static_cast<std::int32_t>(ia)), pb = corners(b, static_cast<std::int32_t>(ib));
+    if (!deep(pb, pa) && !deep(pa, pb)) continue;
+    const K::Triangle_3 x(to_point(pa[0]), to_point(pa[1]), to_point(pa[2]));
+    const K::Triangle_3 y(to_point(pb[0]), to_point(pb[1]), to_point(pb[2]));
+    if (x.is_degenerate() || y.is_degenerate()) continue;
+    if (do_intersect(x, y)) out.emplace_back(static_cast<std::int32_t>(ia), static_cast<std::int32_t>(ib));
+  }
+  return out;
+}
+
 Penetration measure_penetration(const TriangleMesh& a, const TriangleMesh& b,
-                                const std::vector<std::pair<std::int32_t, std::int32_t>>& crossings, double tol,
-                                std::string* problem) {
+                                const std::vector<std::pair<std::int32_t, std::int32_t>>& crossings,
+                                const std::vector<double>& allowance, std::string* problem) {
   Penetration best;
   if (crossings.empty()) return best;
   SurfaceMesh sa, sb;
@@ -182,13 +228,15 @@ Penetration measure_penetration(const TriangleMesh& a, const TriangleMesh& b,
   tree_a.accelerate_distance_queries();
   tree_b.accelerate_distance_queries();
   const CGAL::Side_of_triangle_mesh<SurfaceMesh, K> inside_a(tree_a), inside_b(tree_b);
-  std::set<std::uint32_t> verts_a, verts_b;
-  for (const auto& [ta, tb] : crossings) {
-    for (auto v : a.triangles[ta]) verts_a.insert(v);
-    for (auto v : b.triangles[tb]) verts_b.insert(v);
+  // Per vertex of a crossing triangle: the largest allowance among its crossings.
+  std::map<std::uint32_t, double> verts_a, verts_b;
+  for (std::size_t k = 0; k < crossings.size(); ++k) {
+    const double tol = k < allowance.size() ? allowance[k] : 0;
+    for (auto v : a.triangles[crossings[k].first]) verts_a[v] = std::max(verts_a[v], tol);
+    for (auto v : b.triangles[crossings[k].second]) verts_b[v] = std::max(verts_b[v], tol);
   }
-  auto probe = [&](const Vec3& v, const CGAL::Side_of_triangle_mesh<SurfaceMesh, K>& inside, const Tree& tree,
-                   bool of_a) {
+  auto probe = [&](const Vec3& v, double tol, const CGAL::Side_of_triangle_mesh<SurfaceMesh, K>& inside,
+                   const Tree& tree, bool of_a) {
     const K::Point_3 p = to_point(v);
     if (inside(p) != CGAL::ON_BOUNDED_SIDE) return;
     const double depth = std::sqrt(tree.squared_distance(p));
@@ -199,8 +247,8 @@ Penetration measure_penetration(const TriangleMesh& a, const TriangleMesh& b,
       best.point_of_a = of_a;
     }
   };
-  for (auto v : verts_a) probe(a.vertices[v], inside_b, tree_b, true);
-  for (auto v : verts_b) probe(b.vertices[v], inside_a, tree_a, false);
+  for (const auto& [v, tol] : verts_a) probe(a.vertices[v], tol, inside_b, tree_b, true);
+  for (const auto& [v, tol] : verts_b) probe(b.vertices[v], tol, inside_a, tree_a, false);
   return best;
 }
 

@@ -185,6 +185,49 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
   auto face_of = [&](int c, int t) { return classification.components[c].triangle_face[t]; };
   auto cls_of = [&](int c, int t) { return classification.components[c].faces[face_of(c, t)].cls; };
 
+  // ---- interpenetration: every pair whose boxes meet, whatever the zones ----
+  std::vector<detail::FacetCurvature> curvature(nc);
+  for (std::size_t c = 0; c < nc; ++c)
+    curvature[c] = detail::measure_facet_curvature(assembly.components[c].mesh, options.max_normal_tolerance_rad);
+  auto sagitta = [&](std::size_t c, std::int32_t t) {
+    const double axial = ext[c].r_max[t] * (1 - std::cos(std::min(ext[c].span[t], M_PI / 2) / 2));
+    return std::max(axial, curvature[c].sagitta_abs[t]);
+  };
+  {
+    std::vector<BBox> boxes(nc);
+    for (std::size_t c = 0; c < nc; ++c) boxes[c] = assembly.components[c].mesh.bbox();
+    for (std::size_t i = 0; i < nc; ++i)
+      for (std::size_t j = i + 1; j < nc; ++j) {
+        bool meet = true;
+        for (int k = 0; k < 3 && meet; ++k)
+          meet = boxes[i].min[k] <= boxes[j].max[k] + tol && boxes[j].min[k] <= boxes[i].max[k] + tol;
+        if (!meet) continue;
+        const TriangleMesh &ma = assembly.components[i].mesh, &mb = assembly.components[j].mesh;
+        const auto crossings = detail::find_crossings(ma, mb, tol);
+        if (crossings.empty()) continue;
+        std::vector<double> allowance;
+        allowance.reserve(crossings.size());
+        for (const auto& [ta, tb] : crossings) allowance.push_back(tol + sagitta(i, ta) + sagitta(j, tb));
+        std::string problem;
+        const detail::Penetration pen = detail::measure_penetration(ma, mb, crossings, allowance, &problem);
+        if (!pen.found) {
+          if (!problem.empty())
+            result.notes.push_back("components '" + assembly.components[i].name + "' and '" +
+                                   assembly.components[j].name + "': " + problem);
+          continue;
+        }
+        const Cylindrical c = frame.to_cylindrical(pen.point);
+        char line[768];
+        std::snprintf(line, sizeof line,
+                      "components '%s' and '%s' interpenetrate: a vertex of '%s' at (%.6g, %.6g, %.6g) (r = %.6g, z = "
+                      "%.6g) lies %.6g inside '%s', beyond the contact tolerance %.6g",
+                      assembly.components[i].name.c_str(), assembly.components[j].name.c_str(),
+                      assembly.components[pen.point_of_a ? i : j].name.c_str(), pen.point.x, pen.point.y, pen.point.z,
+                      c.r, c.z, pen.depth, assembly.components[pen.point_of_a ? j : i].name.c_str(), tol);
+        throw GeometryError(line);
+      }
+  }
+
   // ---- zones ----
   std::vector<Zone> zones;
   auto add_zone = [&](int a, int b, const double* box, int meridian_index) {
@@ -264,6 +307,8 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
         side[s].triangles.push_back(static_cast<std::int32_t>(t));
         side[s].span_rad.push_back(std::min(e.span[t], M_PI));
         side[s].r_max.push_back(e.r_max[t]);
+        side[s].facet_rad.push_back(curvature[comp[s]].angle_rad[t]);
+        side[s].facet_sagitta.push_back(curvature[comp[s]].sagitta_abs[t]);
       }
     }
     result.contact_triangles += static_cast<std::int64_t>(side[0].triangles.size() + side[1].triangles.size());
@@ -278,19 +323,56 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
     for (auto& p : pr.pieces)
       if (!(cls_of(z.a, p.ta) == SymmetryClass::kAxisymmetric && cls_of(z.b, p.tb) == SymmetryClass::kAxisymmetric))
         pieces.push_back(std::move(p));
-    std::string problem;
-    const detail::Penetration pen = detail::measure_penetration(assembly.components[z.a].mesh, assembly.components[z.b].mesh,
-                                                                 pr.crossings, tol, &problem);
-    if (pen.found) {
-      const Cylindrical c = frame.to_cylindrical(pen.point);
-      char line[768];
-      std::snprintf(line, sizeof line,
-                    "components '%s' and '%s' interpenetrate: a vertex of '%s' at (%.6g, %.6g, %.6g) (r = %.6g, z = %.6g) "
-                    "lies %.6g inside '%s', beyond the contact tolerance %.6g",
-                    assembly.components[z.a].name.c_str(), assembly.components[z.b].name.c_str(),
-                    assembly.components[pen.point_of_a ? z.a : z.b].name.c_str(), pen.point.x, pen.point.y, pen.point.z,
-                    c.r, c.z, pen.depth, assembly.components[pen.point_of_a ? z.b : z.a].name.c_str(), tol);
-      throw GeometryError(line);
+    // Patches narrower than the contact tolerance are two faces meeting along an edge, seen
+    // through different facets (a column's end under a hole of the same radius): the slivers
+    // between the two polygons are no contact. Narrow: area below tolerance × the patch's
+    // extent (its box diagonal), i.e. a mean width below ~tolerance for a strip, tolerance/π
+    // for a ring. Pieces within a tenth of the tolerance are one patch, so a contact whose
+    // pieces do not weld exactly is not cut into small patches.
+    if (!pieces.empty()) {
+      std::vector<std::vector<Vec3>> polys;
+      polys.reserve(pieces.size());
+      for (const auto& p : pieces) polys.push_back(p.polygon);
+      const detail::PieceLoops patches = detail::extract_imprint_loops(polys, 0.1 * tol);
+      std::vector<BBox> extent(patches.patch_area.size());
+      for (std::size_t k = 0; k < pieces.size(); ++k)
+        if (patches.piece_patch[k] >= 0)
+          for (const Vec3& v : pieces[k].polygon) extent[patches.piece_patch[k]].extend(v);
+      std::vector<char> narrow(patches.patch_area.size(), 0);
+      int dropped = 0;
+      double dropped_area = 0, widest = 0;
+      for (std::size_t k = 0; k < narrow.size(); ++k) {
+        const double diagonal = distance(extent[k].min, extent[k].max);
+        if (patches.patch_area[k] >= tol * diagonal) continue;
+        narrow[k] = 1;
+        ++dropped;
+        dropped_area += patches.patch_area[k];
+        widest = std::max(widest, diagonal > 0 ? patches.patch_area[k] / diagonal : 0.0);
+      }
+      // Pieces that weld to fewer than 3 points (narrower than a tenth of the tolerance) go
+      // with the rest when every patch is narrow, and stay otherwise (slivers of a contact).
+      const bool all_narrow = std::find(narrow.begin(), narrow.end(), 0) == narrow.end();
+      if (dropped > 0 || all_narrow) {
+        std::vector<detail::RawPiece> kept;
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+          const int patch = patches.piece_patch[k];
+          if (patch < 0 ? all_narrow : narrow[patch] != 0) {
+            if (patch < 0) dropped_area += pieces[k].area;
+            continue;
+          }
+          kept.push_back(std::move(pieces[k]));
+        }
+        pieces = std::move(kept);
+      }
+      if (dropped > 0 || (all_narrow && dropped_area > 0)) {
+        char line[512];
+        std::snprintf(line, sizeof line,
+                      "components '%s' and '%s': %d contact patch(es) narrower than the contact tolerance %.6g (area "
+                      "%.6g, largest area / extent %.3g): faces meeting along an edge, not an interface",
+                      assembly.components[z.a].name.c_str(), assembly.components[z.b].name.c_str(), dropped, tol,
+                      dropped_area, widest);
+        result.notes.push_back(line);
+      }
     }
     if (pieces.empty()) {
       // The 3D test is authoritative for pseudo-axisymmetric faces: nothing touches here.

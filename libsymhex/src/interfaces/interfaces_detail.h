@@ -20,7 +20,17 @@ struct ContactSide {
   std::vector<std::int32_t> triangles;  ///< indices into mesh->triangles
   std::vector<double> span_rad;         ///< per candidate: angular span about the axis
   std::vector<double> r_max;            ///< per candidate: largest distance to the axis
+  /// Per candidate: largest dihedral angle to a smooth edge neighbour and the chord sagitta it
+  /// implies (measure_facet_curvature); empty = not known (0).
+  std::vector<double> facet_rad, facet_sagitta;
 };
+
+/// Per triangle: the largest dihedral angle to an edge neighbour below sharp_rad (0 when none)
+/// and the chord sagitta it implies, (w / 2) tan(φ / 4) with w the facet's width across that edge.
+struct FacetCurvature {
+  std::vector<double> angle_rad, sagitta_abs;
+};
+FacetCurvature measure_facet_curvature(const TriangleMesh& mesh, double sharp_rad);
 
 struct PredicateParams {
   double contact_abs = 0;   ///< contact tolerance (gap or overlap depth)
@@ -47,17 +57,24 @@ struct PredicateResult {
 /// The predicate path on one zone (box_intersection_d + exact coplanarity + tolerant test).
 PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, const PredicateParams& params);
 
+/// Triangle pairs (ta, tb) of two whole meshes that cross transversally with one reaching
+/// through the other's plane deeper than contact_abs (candidates for an interpenetration).
+std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const TriangleMesh& a, const TriangleMesh& b,
+                                                                  double contact_abs);
+
 struct Penetration {
   bool found = false;
   Vec3 point;          ///< witness: a vertex of one side inside the other
   double depth = 0;    ///< its distance to the other side's surface
   bool point_of_a = false;
 };
-/// Depth of the crossings: the deepest vertex of a crossing triangle inside the other solid.
+/// Depth of the crossings: the deepest vertex of a crossing triangle inside the other solid
+/// by more than the allowance of its crossing (allowance[k] for crossings[k]: the contact
+/// tolerance plus both facets' chord sagittas).
 /// Returns found = false when a mesh is not a closed manifold (the test cannot be made).
 Penetration measure_penetration(const TriangleMesh& a, const TriangleMesh& b,
-                                const std::vector<std::pair<std::int32_t, std::int32_t>>& crossings, double tol,
-                                std::string* problem);
+                                const std::vector<std::pair<std::int32_t, std::int32_t>>& crossings,
+                                const std::vector<double>& allowance, std::string* problem);
 
 /// Boundary loops of a union of convex pieces (vertices welded within weld_abs, T-junctions split).
 struct PieceLoops {
@@ -65,8 +82,22 @@ struct PieceLoops {
   std::int32_t loops = 0;
   std::vector<std::vector<Vec3>> polylines;  ///< closed loops (first point not repeated) and open chains
   std::vector<bool> closed;
+  std::vector<std::int32_t> piece_patch;     ///< per input polygon: its patch (0..patches-1), -1 degenerate
+  std::vector<double> patch_area;            ///< per patch: area of its pieces
+  std::vector<double> patch_perimeter;       ///< per patch: length of its boundary edges
 };
 PieceLoops extract_imprint_loops(const std::vector<std::vector<Vec3>>& polygons, double weld_abs);
+
+/// A polyline through undirected edges, as vertex ids.
+struct SegmentChain {
+  std::vector<std::int32_t> vertices;  ///< a closed chain does not repeat its first vertex
+  bool closed = false;
+};
+/// Chains undirected edges (pairs of vertex ids ≥ 0) into polylines: open chains from the
+/// vertices of odd degree first (ascending id), then cycles (from the lowest unused edge); at
+/// each vertex a chain continues along its first unused edge in input order. The result
+/// depends only on the edge list (never on addresses).
+std::vector<SegmentChain> chain_segments(const std::vector<std::pair<std::int32_t, std::int32_t>>& edges);
 
 /// The Nef path on one zone of the master sector.
 struct NefZone {

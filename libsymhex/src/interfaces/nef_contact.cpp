@@ -7,15 +7,18 @@
 // remove it; a union would merge the shared face away.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Nef_polyhedron_3.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <set>
+#include <unordered_map>
 
 #include "interfaces/interfaces_detail.h"
 
@@ -120,112 +123,140 @@ NefContact compute_nef_contact(const NefZone& zone) {
     const Nef na(ma), nb(mb);
     const Nef both = na * nb;
     using HF = Nef::Halffacet_const_handle;
+    using VH = Nef::Vertex_const_handle;
+    // One halffacet of each 2D pair: the one whose plane normal is lexicographically positive
+    // (exact signs), so the choice and the cycles' orientation never depend on addresses.
     std::vector<HF> facets;
     for (auto f = both.halffacets_begin(); f != both.halffacets_end(); ++f) {
       if (!f->mark()) continue;
       if (f->incident_volume()->mark() || f->twin()->incident_volume()->mark()) continue;
-      if (&*f > &*f->twin()) continue;  // one of each pair
+      const EK::Plane_3& pl = f->plane();
+      const CGAL::Sign s = CGAL::sign(pl.a()) != CGAL::ZERO ? CGAL::sign(pl.a())
+                           : CGAL::sign(pl.b()) != CGAL::ZERO ? CGAL::sign(pl.b())
+                                                              : CGAL::sign(pl.c());
+      if (s != CGAL::POSITIVE) continue;
       facets.push_back(f);
     }
     out.facets_2d = static_cast<int>(facets.size());
-    // Edges of the 2D part: how many of its facets use each one.
-    std::map<const void*, std::pair<int, std::pair<Nef::Vertex_const_handle, Nef::Vertex_const_handle>>> edge_use;
-    std::map<const void*, std::vector<int>> edge_facets;
-    std::vector<std::array<double, 6>> facet_boxes;
-    for (std::size_t k = 0; k < facets.size(); ++k) {
-      Vec3 area_vec{0, 0, 0};
-      std::array<double, 6> box{1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+    // The facets' cycles as vertex handles.
+    std::vector<std::vector<std::vector<VH>>> cycles(facets.size());
+    std::vector<VH> vertices;
+    for (std::size_t k = 0; k < facets.size(); ++k)
       for (auto fc = facets[k]->facet_cycles_begin(); fc != facets[k]->facet_cycles_end(); ++fc) {
         if (!fc.is_shalfedge()) continue;
         Nef::SHalfedge_const_handle h = fc;
         Nef::SHalfedge_around_facet_const_circulator hc(h), he(hc);
-        std::vector<Vec3> pts;
+        std::vector<VH> cycle;
         CGAL_For_all(hc, he) {
-          const Nef::Halfedge_const_handle e = hc->source();
-          const void* id = std::min<const void*>(&*e, &*e->twin());
-          auto& use = edge_use[id];
-          ++use.first;
-          use.second = {e->source(), e->twin()->source()};
-          edge_facets[id].push_back(static_cast<int>(k));
-          const Vec3 p = to_vec(e->source()->point());
-          pts.push_back(p);
+          cycle.push_back(hc->source()->source());
+          vertices.push_back(hc->source()->source());
+        }
+        cycles[k].push_back(std::move(cycle));
+      }
+    // Vertex ids in exact lexicographic (x, y, z) order: the same on every run.
+    std::sort(vertices.begin(), vertices.end(),
+              [](VH x, VH y) { return CGAL::compare_xyz(x->point(), y->point()) == CGAL::SMALLER; });
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    std::unordered_map<const void*, int> vertex_id;  // lookups only, never iterated
+    std::vector<Vec3> vertex_pos;
+    vertex_id.reserve(vertices.size());
+    for (VH v : vertices) {
+      vertex_id.emplace(&*v, static_cast<int>(vertex_pos.size()));
+      vertex_pos.push_back(to_vec(v->point()));
+    }
+    // Per facet: its cycles as ids, each started at its smallest id (orientation kept), and the
+    // facets sorted by their cycles, so areas are summed in one order.
+    std::vector<std::vector<std::vector<int>>> id_cycles(facets.size());
+    for (std::size_t k = 0; k < facets.size(); ++k) {
+      for (const auto& cycle : cycles[k]) {
+        std::vector<int> ids;
+        for (VH v : cycle) ids.push_back(vertex_id.at(&*v));
+        std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
+        id_cycles[k].push_back(std::move(ids));
+      }
+      std::sort(id_cycles[k].begin(), id_cycles[k].end());
+    }
+    std::vector<std::size_t> order(facets.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return id_cycles[x] < id_cycles[y]; });
+    // Edges of the 2D part (as sorted id pairs): how many facets use each, and which.
+    std::map<std::pair<int, int>, std::vector<int>> edge_facets;
+    std::vector<std::array<double, 6>> facet_boxes(facets.size());
+    std::vector<HF> sorted_facets;
+    for (std::size_t rank = 0; rank < order.size(); ++rank) {
+      const std::size_t k = order[rank];
+      sorted_facets.push_back(facets[k]);
+      Vec3 area_vec{0, 0, 0};
+      std::array<double, 6> box{1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+      for (const auto& ids : id_cycles[k]) {
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+          const int u = ids[i], v = ids[(i + 1) % ids.size()];
+          edge_facets[std::minmax(u, v)].push_back(static_cast<int>(rank));
+          const Vec3& p = vertex_pos[u];
+          area_vec += cross(p, vertex_pos[v]);
           for (int c = 0; c < 3; ++c) {
             box[c] = std::min(box[c], p[c]);
             box[c + 3] = std::max(box[c + 3], p[c]);
           }
         }
-        for (std::size_t i = 0; i < pts.size(); ++i) area_vec += cross(pts[i], pts[(i + 1) % pts.size()]);
       }
       out.area += 0.5 * norm(area_vec);
-      facet_boxes.push_back(box);
+      facet_boxes[rank] = box;
     }
+    facets = std::move(sorted_facets);
     UnionFind patches(static_cast<int>(facets.size()));
-    for (const auto& [id, fs] : edge_facets)
+    std::vector<std::pair<int, int>> boundary;  // edges used by one facet, in id order
+    for (const auto& [e, fs] : edge_facets) {
       for (std::size_t i = 1; i < fs.size(); ++i) patches.unite(fs[0], fs[i]);
-    std::set<int> roots;
-    for (std::size_t k = 0; k < facets.size(); ++k) roots.insert(patches.find(static_cast<int>(k)));
-    out.patches = static_cast<int>(roots.size());
-    // Boundary edges (used by one facet) chained into loops.
-    std::map<const void*, int> vertex_id;
-    std::vector<Vec3> vertex_pos;
-    auto vid = [&](Nef::Vertex_const_handle v) {
-      auto [it, fresh] = vertex_id.emplace(&*v, static_cast<int>(vertex_pos.size()));
-      if (fresh) vertex_pos.push_back(to_vec(v->point()));
-      return it->second;
-    };
-    std::vector<std::pair<int, int>> boundary;
-    for (const auto& [id, use] : edge_use)
-      if (use.first == 1) boundary.emplace_back(vid(use.second.first), vid(use.second.second));
-    std::map<int, std::vector<int>> adjacency;
-    for (std::size_t i = 0; i < boundary.size(); ++i) {
-      adjacency[boundary[i].first].push_back(static_cast<int>(i));
-      adjacency[boundary[i].second].push_back(static_cast<int>(i));
+      if (fs.size() == 1) boundary.push_back(e);
     }
-    std::vector<bool> used(boundary.size(), false);
-    auto walk = [&](int e, int start) {
-      std::vector<Vec3> line{vertex_pos[start]};
-      int v = start;
-      bool closed = false;
-      while (true) {
-        used[e] = true;
-        const int next = boundary[e].first == v ? boundary[e].second : boundary[e].first;
-        if (next == start) { closed = true; break; }
-        line.push_back(vertex_pos[next]);
-        v = next;
-        int found = -1;
-        for (int f : adjacency[v])
-          if (!used[f]) { found = f; break; }
-        if (found < 0) break;
-        e = found;
-      }
+    std::vector<int> roots;
+    for (std::size_t k = 0; k < facets.size(); ++k) roots.push_back(patches.find(static_cast<int>(k)));
+    std::sort(roots.begin(), roots.end());
+    out.patches = static_cast<int>(std::unique(roots.begin(), roots.end()) - roots.begin());
+    for (const SegmentChain& c : chain_segments(boundary)) {
+      std::vector<Vec3> line;
+      for (int v : c.vertices) line.push_back(vertex_pos[v]);
       out.polylines.push_back(std::move(line));
-      out.closed.push_back(closed);
-    };
-    for (const auto& [v, es] : adjacency)
-      if (es.size() % 2 == 1)
-        for (int e : es)
-          if (!used[e]) walk(e, v);
-    for (std::size_t i = 0; i < boundary.size(); ++i)
-      if (!used[i]) walk(static_cast<int>(i), boundary[i].first);
+      out.closed.push_back(c.closed);
+    }
     out.loops = static_cast<int>(out.polylines.size());
-    // Map the facets back to the input triangles (Nef merged coplanar ones).
+    // Map the facets back to the input triangles (Nef merged coplanar ones): candidate and
+    // facet boxes through box_intersection_d, then exact coplanarity; hits in candidate order.
+    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
+    std::vector<Box> fboxes;
+    fboxes.reserve(facets.size());
+    for (std::size_t k = 0; k < facets.size(); ++k) {
+      const auto& b = facet_boxes[k];
+      fboxes.emplace_back(CGAL::Bbox_3(b[0], b[1], b[2], b[3], b[4], b[5]), k);
+    }
     auto map_back = [&](const TriangleMesh& m, const std::vector<std::int32_t>& cands, std::vector<std::int32_t>& hits) {
-      for (std::int32_t t : cands) {
-        const auto& tri = m.triangles[t];
-        const Vec3 p[3] = {m.vertices[tri[0]], m.vertices[tri[1]], m.vertices[tri[2]]};
-        for (std::size_t k = 0; k < facets.size(); ++k) {
-          const auto& b = facet_boxes[k];
-          bool overlap = true;
-          for (int c = 0; c < 3 && overlap; ++c)
-            overlap = std::max({p[0][c], p[1][c], p[2][c]}) >= b[c] && std::min({p[0][c], p[1][c], p[2][c]}) <= b[c + 3];
-          if (!overlap) continue;
-          const EK::Plane_3& plane = facets[k]->plane();
-          if (plane.has_on(to_epoint(p[0])) && plane.has_on(to_epoint(p[1])) && plane.has_on(to_epoint(p[2]))) {
-            hits.push_back(t);
-            break;
-          }
+      std::vector<Box> tboxes;
+      tboxes.reserve(cands.size());
+      for (std::size_t i = 0; i < cands.size(); ++i) {
+        const auto& tri = m.triangles[cands[i]];
+        CGAL::Bbox_3 b;  // empty
+        for (int c = 0; c < 3; ++c) {
+          const Vec3& p = m.vertices[tri[c]];
+          b += CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z);
         }
+        tboxes.emplace_back(b, i);
       }
+      std::vector<char> hit(cands.size(), 0);
+      std::vector<std::pair<std::size_t, std::size_t>> pairs;
+      CGAL::box_intersection_d(tboxes.begin(), tboxes.end(), fboxes.begin(), fboxes.end(),
+                               [&](const Box& t, const Box& f) { pairs.emplace_back(t.info(), f.info()); });
+      std::sort(pairs.begin(), pairs.end());
+      for (const auto& [i, k] : pairs) {
+        if (hit[i]) continue;
+        const auto& tri = m.triangles[cands[i]];
+        const EK::Plane_3& plane = facets[k]->plane();
+        if (plane.has_on(to_epoint(m.vertices[tri[0]])) && plane.has_on(to_epoint(m.vertices[tri[1]])) &&
+            plane.has_on(to_epoint(m.vertices[tri[2]])))
+          hit[i] = 1;
+      }
+      for (std::size_t i = 0; i < cands.size(); ++i)
+        if (hit[i]) hits.push_back(cands[i]);
     };
     map_back(*zone.a, zone.candidates_a, out.triangles_a);
     map_back(*zone.b, zone.candidates_b, out.triangles_b);
