@@ -154,7 +154,9 @@ TEST_CASE("the axisymmetric stack: revolve cells and a core below r_core", "[dec
   CHECK(a == Approx(b).epsilon(1e-9));
 }
 
-TEST_CASE("the bundled flange: one axial C8 column r 59-71, z 0-12, the rest revolve", "[decompose]") {
+// The strip is the holes' extent r 59-71 widened by max(H/2, 10 % of its width) into the plate
+// on both sides, so the holes lie strictly inside the column's cross-section.
+TEST_CASE("the bundled flange: one axial C8 column r 59-71 widened by H/2, z 0-12, the rest revolve", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("flange.obj").string());
   validate(r);
   REQUIRE(r.emr.columns.size() == 1);
@@ -166,8 +168,9 @@ TEST_CASE("the bundled flange: one axial C8 column r 59-71, z 0-12, the rest rev
   for (const Vec2& p : detail::loop_points(r.emr.graph, r.emr.graph.regions[c.segments[0].region].loops[0])) {
     rmin = std::min(rmin, p.x); rmax = std::max(rmax, p.x); zmin = std::min(zmin, p.y); zmax = std::max(zmax, p.y);
   }
-  CHECK(rmin == Approx(59).margin(1e-6));
-  CHECK(rmax == Approx(71).margin(1e-6));
+  const double H = r.emr.size_abs;
+  CHECK(rmin == Approx(59 - 0.5 * H).margin(1e-6));
+  CHECK(rmax == Approx(71 + 0.5 * H).margin(1e-6));
   CHECK(zmin == Approx(0).margin(1e-6));
   CHECK(zmax == Approx(12).margin(1e-6));
   // theta0 in the gap between holes (holes at 2πj/8, half-width asin(6/65)).
@@ -261,19 +264,24 @@ TEST_CASE("bundled hub and casing: the casing shares the C10 group", "[decompose
   print_fractions("hub_casing", r.emr);
 }
 
-TEST_CASE("bundled C10/C4 discs: both columns extend through both discs", "[decompose]") {
+// The holes' strips (r 39-51 and 55-65) are 4 apart, less than H (5.7): widened by the margin
+// they overlap, so the two columns merge into one of order gcd(10, 4) = 2 through both discs
+// (a strip stopped halfway would leave 2 of clearance and squeeze the cross-section's quads).
+TEST_CASE("bundled C10/C4 discs: the holes' columns merge into one C2 column through both discs", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("discs_c10_c4.obj").string());
   validate(r);
-  REQUIRE(r.emr.columns.size() == 2);
-  for (const auto& c : r.emr.columns) {
-    INFO(c.note);
-    CHECK(c.segments.size() == 2);
-    CHECK(c.components.size() == 2);
-  }
+  REQUIRE(r.emr.columns.size() == 1);
+  const Column& c = r.emr.columns[0];
+  INFO(c.note);
+  CHECK(c.order == 2);
+  CHECK(c.footprints.size() == 2);
+  CHECK(c.segments.size() == 2);
+  CHECK(c.components.size() == 2);
   REQUIRE(r.emr.groups.size() == 1);
-  CHECK(r.emr.groups[0].lcm == 20);
+  CHECK(r.emr.groups[0].lcm == 2);
   print_fractions("discs_c10_c4", r.emr);
 }
+
 
 TEST_CASE("engine5: radial ports, slotted disc, flange ring; the volume fractions", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("engine5.obj").string());

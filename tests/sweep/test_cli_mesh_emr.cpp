@@ -99,7 +99,7 @@ TEST_CASE("symhex mesh: every bundled example, both intents: what is meshed is c
     }
 }
 
-TEST_CASE("symhex mesh: flange complete (bolt-hole column)", "[sweep][cli][emr][!mayfail]") {
+TEST_CASE("symhex mesh: flange complete (bolt-hole column)", "[sweep][cli][emr]") {
   for (const char* intent : {"fine", "coarse"}) check_complete(mesh_model(bundled_example("flange.obj").string(), intent, "emr_flange_c"));
 }
 
@@ -108,7 +108,7 @@ TEST_CASE("symhex mesh: hub_casing complete and conformal across the C10 interfa
     check_complete(mesh_model(bundled_example("hub_casing.obj").string(), intent, "emr_hub_c"));
 }
 
-TEST_CASE("symhex mesh: discs C10/C4 complete and conformal across the mismatched interface", "[sweep][cli][emr][!mayfail]") {
+TEST_CASE("symhex mesh: discs C10/C4 complete and conformal across the mismatched interface", "[sweep][cli][emr]") {
   for (const char* intent : {"fine", "coarse"})
     check_complete(mesh_model(bundled_example("discs_c10_c4.obj").string(), intent, "emr_discs_c"));
 }

@@ -369,6 +369,54 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
     c.ext_hi = hi;
     return true;
   };
+  // Widens a column's strip by a margin into material on both sides, so that its features lie
+  // strictly inside the cross-section (a feature tangent to a linking side cannot be meshed):
+  // margin max(H/2, 10 % of the strip width), never past the end of material on the line
+  // through the feature's centre, and snapped onto an arrangement vertex coordinate within
+  // H/4 near the column (no sliver against a nearby edge). Lines at the end of material stay
+  // there (that linking side is then free surface).
+  // `neighbours`: the (unwidened) columns beside it: its strip stops halfway to theirs when
+  // that leaves H/2 of clearance (both then share that linking line exactly), so features of
+  // different orders keep their own columns instead of merging into one of order gcd.
+  auto widen_strip = [&](ColumnBuild& c, double centre, const std::vector<ColumnBuild>& neighbours) {
+    const double width = c.strip_hi - c.strip_lo;
+    const double margin = std::max(0.5 * H, 0.1 * width);
+    double lim_lo = c.strip_lo, lim_hi = c.strip_hi;
+    for (const auto& iv : material_intervals(c.radial_strip ? 0 : 1, centre))
+      if (iv.first <= c.strip_lo + eps && iv.second >= c.strip_hi - eps) { lim_lo = iv.first; lim_hi = iv.second; }
+    if (!c.radial_strip) lim_lo = std::max(lim_lo, 0.5 * c.strip_lo);  // never onto the axis
+    bool half_lo = false, half_hi = false;
+    for (const ColumnBuild& o : neighbours) {
+      if (o.radial_strip != c.radial_strip) continue;
+      if (std::min(o.ext_hi, c.ext_hi) - std::max(o.ext_lo, c.ext_lo) <= eps) continue;  // not beside it
+      // Only when the half gap leaves H/2 of clearance; nearer features merge (one column of
+      // order gcd: a thinner strip squeezes the cross-section's quads round the features).
+      if (o.strip_lo >= c.strip_hi - eps) {
+        const double mid = 0.5 * (c.strip_hi + o.strip_lo);
+        if (mid < lim_hi && mid - c.strip_hi >= 0.5 * H) { lim_hi = mid; half_hi = true; }
+      } else if (o.strip_hi <= c.strip_lo + eps) {
+        const double mid = 0.5 * (o.strip_hi + c.strip_lo);
+        if (mid > lim_lo && c.strip_lo - mid >= 0.5 * H) { lim_lo = mid; half_lo = true; }
+      }
+    }
+    const double snap_d = 0.25 * H;
+    auto snap_to_vertex = [&](double v, double keep_out_lo, double keep_out_hi) {
+      double best = v, bd = snap_d;
+      for (const Vec2& p : arr.vertices) {
+        const double s = c.radial_strip ? p.y : p.x, e = c.radial_strip ? p.x : p.y;
+        if (e < c.ext_lo - snap_d || e > c.ext_hi + snap_d) continue;  // vertices near the column only
+        if (s > keep_out_lo - eps && s < keep_out_hi + eps) continue;
+        const double d = std::abs(s - v);
+        if (d < bd) { bd = d; best = s; }
+      }
+      return best;
+    };
+    double lo = std::max(lim_lo, c.strip_lo - margin), hi = std::min(lim_hi, c.strip_hi + margin);
+    if (lo > lim_lo + eps || !half_lo) lo = std::max(lim_lo, snap_to_vertex(lo, c.strip_lo, 1e300));
+    if (hi < lim_hi - eps || !half_hi) hi = std::min(lim_hi, snap_to_vertex(hi, -1e300, c.strip_hi));
+    c.strip_lo = std::min(lo, c.strip_lo);
+    c.strip_hi = std::max(hi, c.strip_hi);
+  };
   std::vector<ColumnBuild> cols;
   std::vector<double> centres;
   for (std::size_t i = 0; i < features.size(); ++i) {
@@ -384,6 +432,45 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
     if (!extent_of(c, centre)) { c.ext_lo = ft.other_lo; c.ext_hi = ft.other_hi; }
     cols.push_back(c);
     centres.push_back(centre);
+  }
+  // Does a free-surface or interface edge of the arrangement pass through the inside of the
+  // column's (r, z) box? Then its segments would not be four-sided (material beside void).
+  auto crosses_labelled_edge = [&](const ColumnBuild& c) {
+    const double t = std::max(eps, tol.contact_abs());
+    const double s0 = c.strip_lo + t, s1 = c.strip_hi - t, e0 = c.ext_lo + t, e1 = c.ext_hi - t;
+    if (!(s0 < s1 && e0 < e1)) return false;
+    for (const auto& e : arr.edges) {
+      if (e.labels.empty()) continue;
+      const Vec2 a = arr.vertices[e.vertices[0]], b = arr.vertices[e.vertices[1]];
+      // Liang-Barsky clip of a -> b against the open box.
+      double u0 = 0, u1 = 1;
+      const double sa = c.radial_strip ? a.y : a.x, ea = c.radial_strip ? a.x : a.y;
+      const double ds = (c.radial_strip ? b.y : b.x) - sa, de = (c.radial_strip ? b.x : b.y) - ea;
+      if (std::abs(de) <= t) continue;  // across the sweep: a transverse side (interface, level)
+      bool out = false;
+      for (const auto& [p, q] : {std::pair<double, double>{-ds, sa - s0}, {ds, s1 - sa}, {-de, ea - e0}, {de, e1 - ea}}) {
+        if (p == 0) { if (q <= 0) out = true; continue; }
+        const double r = q / p;
+        if (p < 0) u0 = std::max(u0, r);
+        else u1 = std::min(u1, r);
+      }
+      if (!out && u0 < u1) return true;
+    }
+    return false;
+  };
+  {
+    const std::vector<ColumnBuild> raw = cols;
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+      std::vector<ColumnBuild> others;
+      for (std::size_t j = 0; j < raw.size(); ++j)
+        if (j != i) others.push_back(raw[j]);
+      widen_strip(cols[i], centres[i], others);
+      if (!extent_of(cols[i], centres[i])) { cols[i].ext_lo = raw[i].ext_lo; cols[i].ext_hi = raw[i].ext_hi; }
+      if (crosses_labelled_edge(cols[i])) {
+        cols[i] = raw[i];  // widening would put material beside void in the column: kept as it was
+        cols[i].note += "strip not widened (a free surface or interface would pass through the column); ";
+      }
+    }
   }
   for (bool changed = true; changed;) {
     changed = false;

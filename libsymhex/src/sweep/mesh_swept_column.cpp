@@ -259,6 +259,20 @@ FeatureLoop make_loop(const SectionCurve& c, const std::vector<Vec2>& poly, cons
   return l;
 }
 
+// Every point of the open section curve within 1 % of the strip width (in (r, z)) of the
+// layer's s = 0 or s = 1 end.
+bool hugs_linking_side(const SectionCurve& c, const std::vector<Vec2>& layer) {
+  double len = 0;
+  for (std::size_t i = 0; i + 1 < layer.size(); ++i) len += norm(layer[i + 1] - layer[i]);
+  const double d = 0.01 * len;
+  bool at0 = true, at1 = true;
+  for (const Vec2& p : c.points) {
+    at0 = at0 && p.x * len <= d;
+    at1 = at1 && (1 - p.x) * len <= d;
+  }
+  return at0 || at1;
+}
+
 bool quad_valid(const std::vector<Vec2>& x, const Quad& q) {
   for (int c = 0; c < 4; ++c) {
     const Vec2 p = x[q[c]], a = x[q[(c + 1) % 4]], b = x[q[(c + 3) % 4]];
@@ -360,6 +374,10 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     const auto mid = interpolate_layer(input.layers, 0.5 * (kb + ke));
     const auto curves = slice_by_revolved_polyline(comp.mesh, axis, mid, theta_b, theta_e);
     for (const SectionCurve& c : curves) {
+      // A linking side on a faceted free surface (the strip ends where the material does)
+      // slices the facets' chords just inside it: open curves hugging s = 0 or s = 1 within
+      // the chord sagitta are that surface, not a feature.
+      if (!c.closed && hugs_linking_side(c, mid)) continue;
       if (!c.closed)
         throw GeometryError(name + ": component '" + comp.name + "' in segment " + std::to_string(g) +
                             ": a feature of the section leaves the master sector or crosses a linking side (near s = " +
@@ -452,11 +470,28 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       qin.regions.push_back(std::move(r));
     }
   }
+  // The boundary counts are prescribed; the loops' and the interior's sizes are not. The free
+  // mesher occasionally fails on one loop count (a degenerate quad next to a loop): retry with
+  // other loop sizes, in a fixed order (deterministic), before giving up.
   QuadMeshResult qm;
-  try {
-    qm = mesh_quad_regions(qin);
-  } catch (const Error& e) {
-    throw GeometryError(name + ": the cross-section cannot be quad-meshed: " + std::string(e.what()));
+  {
+    const QuadMeshInput qin0 = qin;
+    std::string first_error;
+    bool meshed = false;
+    for (double factor : {1.0, 0.8, 1.25, 0.65, 1.5, 0.5, 0.4}) {
+      qin = qin0;
+      for (std::size_t c = 4; c < qin.curves.size(); ++c) qin.curves[c].size *= factor;
+      for (std::size_t r = 1; r < qin.regions.size(); ++r) qin.regions[r].size *= factor;
+      if (factor < 1) qin.size *= factor;
+      try {
+        qm = mesh_quad_regions(qin);
+        meshed = true;
+        break;
+      } catch (const Error& e) {
+        if (first_error.empty()) first_error = e.what();
+      }
+    }
+    if (!meshed) throw GeometryError(name + ": the cross-section cannot be quad-meshed: " + first_error);
   }
   const QuadMesh& tm = qm.mesh;
   const std::size_t N = tm.nodes.size();
