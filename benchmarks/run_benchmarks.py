@@ -40,7 +40,7 @@ the intent: a tet mesh whose measured mean edge is matched), tetgen_seconds (Tet
 
 usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--quick] [--build BUILD] [--out DIR]
            [--model NAME|PATH ...] [--size-rel F ...] [--size H ...] [--tools LIST]
-           [--timeout S] [--budget S] [--intent fine|coarse ...] [--json]
+           [--timeout S] [--budget S] [--intent fine|coarse ...] [--json] [--repair]
   --quick     a few minutes: the bundled hub_casing only (unless --model), H = L/20,
               timeout 120 s per run
   --build     the build folder (default: build next to this script's parent)
@@ -57,6 +57,8 @@ usage: /usr/bin/python3 benchmarks/run_benchmarks.py [--quick] [--build BUILD] [
   --budget    seconds for the whole suite: rows after it are reported as skipped
   --intent    simulation intents of the symhex rows (repeatable; default fine and coarse)
   --json      print the rows as JSON on stdout instead of the CSV and Markdown
+  --repair    pass --repair to symhex mesh and symhex baseline (locally flipped triangles
+              are re-oriented on reading; Gmsh gets the input as it is)
 """
 import argparse
 import csv
@@ -90,6 +92,7 @@ COLUMNS = ["model", "tool", "intent", "size", "elements", "nodes", "direct_share
            "stage_seconds", "unmeshed_cells", "status"]
 RATIO_COLUMNS = COLUMNS[COLUMNS.index("tet_elements_at_mel"):COLUMNS.index("stage_seconds")]
 MATCH_REL = 0.05  # gmsh-tet@hex: a mean edge within 5 % of the hex mesh's is matched
+REPAIR = []  # ["--repair"] with --repair: symhex repairs flipped triangles on reading
 QUICK_MODEL = "hub_casing"  # the smallest bundled assembly TetGen meshes in seconds (its facets are wide)
 QUICK_SIZE_REL = 0.05       # L/20
 
@@ -559,7 +562,7 @@ def symhex_row(symhex, model, inputs, size, intent, work, timeout, have_mesh):
         row["status"] = "symhex mesh not available"
         return row
     rep, seconds, mem, why = run_symhex_json(
-        symhex, ["mesh"] + inputs + ["--size", repr(size), "--intent", intent],
+        symhex, ["mesh"] + inputs + ["--size", repr(size), "--intent", intent] + REPAIR,
         os.path.join(work, f"mesh_{intent}_{size:.6g}"), timeout, quiet=False)
     row.update(seconds=seconds, peak_memory_mb=mem)
     if rep is None or "mesh" not in rep:
@@ -588,7 +591,7 @@ def baseline_row(symhex, model, inputs, tool, size, intent, work, timeout):
     if size is None:
         row["status"] = "no hex mean edge length (symhex mesh did not mesh)"
         return row
-    rep, seconds, mem, why = run_symhex_json(symhex, ["baseline"] + inputs + ["--size", repr(size)],
+    rep, seconds, mem, why = run_symhex_json(symhex, ["baseline"] + inputs + ["--size", repr(size)] + REPAIR,
                                              os.path.join(work, f"{tool.replace('@', '_')}_{intent}_{size:.6g}"),
                                              timeout)
     row.update(seconds=seconds, peak_memory_mb=mem)
@@ -762,7 +765,10 @@ def main():
     ap.add_argument("--intent", action="append", default=[], choices=["fine", "coarse"])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--repair", action="store_true")
     a = ap.parse_args()
+    if a.repair:
+        REPAIR.append("--repair")
     if a.quick:
         a.model = a.model or [QUICK_MODEL]
     a.default_size_rel = QUICK_SIZE_REL if a.quick else 0.025
