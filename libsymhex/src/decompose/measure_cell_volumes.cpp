@@ -1,8 +1,6 @@
 // Volume accounting of the EMR cells from the input tessellation (see decompose_detail.h).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "decompose/decompose_detail.h"
 
@@ -220,8 +218,6 @@ void measure_cell_volumes(const Assembly& assembly, Emr& emr, const std::vector<
           phi += gw[q] * 0.5 / subs * len * (-nr) * 0.5 * p.x * p.x * theta;
         }
     }
-    if (std::getenv("SYMHEX_DEBUG_VOLUME"))
-      std::fprintf(stderr, "cut edge %zu (%g,%g)-(%g,%g) flux %g\n", e, pts.front().x, pts.front().y, pts.back().x, pts.back().y, phi);
     // Region using the edge forward has it counter-clockwise: the region lies on the left.
     for (const auto& [r, rev] : users[e]) {
       const std::int32_t cell = g.regions[r].cell;
