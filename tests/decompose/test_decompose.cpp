@@ -76,6 +76,13 @@ void validate(const Run& r) {
   for (const auto& col : r.emr.columns) {
     INFO("column " << col.id << ": " << col.note);
     CHECK(col.order >= 1);
+    // A residual column is not swept: its segments need not be four-sided (it is warned about).
+    bool residual = false;
+    for (const auto& seg : col.segments) residual = residual || r.emr.cells[seg.cell].kind == CellKind::kResidual;
+    if (residual) {
+      CHECK(!r.emr.warnings.empty());
+      continue;
+    }
     for (std::size_t s = 0; s < col.segments.size(); ++s) {
       const auto& seg = col.segments[s];
       for (const auto& side : seg.sides) CHECK(!side.empty());
@@ -211,9 +218,9 @@ TEST_CASE("a single port gives a 360 degree column of order 1", "[decompose]") {
   CHECK(r.emr.columns[0].order == 1);
 }
 
-// Known gap (end of session 2): the feature level of a blind hole or a counterbore does not split
-// the column yet (1 segment found): decompose_assembly misses the flat hole bottom / step as a level.
-TEST_CASE("blind and counterbored holes: the column is split at the feature level", "[decompose][!mayfail]") {
+// The hole bottom / counterbore step lies on the footprint's outline (its (r, z) image is a
+// segment), so the footprint does not list it: its cyclic group brings it in as a level.
+TEST_CASE("blind and counterbored holes: the column is split at the feature level", "[decompose]") {
   SECTION("blind") {
     const auto f = models::make_blind_holes(6, 180, 48, 6.0);
     const Run r = decompose(single(f.mesh));
@@ -241,6 +248,9 @@ TEST_CASE("rim slots and hub lugs are axial columns", "[decompose]") {
     CHECK(r.emr.columns[0].order == 8);
     CHECK(r.emr.columns[0].sweep == SweepKind::kAxial);
   }
+  // Known gap (session 3): the lugs' top and bottom faces are feature levels, and below and
+  // above them the column holds the hub beside void (no linking side at the lug tip): the
+  // column is residual until side-by-side segments exist.
   SECTION("lugs") {
     const auto f = models::make_hub_with_lugs(10, 180);
     const Run r = decompose(single(f.mesh));

@@ -188,20 +188,27 @@ TEST_CASE("symhex mesh: --require-complete fails on a residual cell and writes n
   CHECK(list_dir(out).empty());
 }
 
-TEST_CASE("symhex mesh: flanges with blind and counterbored holes", "[sweep][cli][emr][!mayfail]") {
-  using namespace symhex::models;
+namespace {
+void check_fixture_complete(const std::string& name, const symhex::models::Fixture& f) {
   const auto dir = fresh_dir("emr_fixtures");
-  const std::vector<std::pair<std::string, Fixture>> fixtures = {
-      {"blind", make_blind_holes(8, 180, 24, 6.0)},
-      {"counterbored", make_counterbored_holes(8, 180, 24, 6.0, 4.0)},
-  };
-  for (const auto& [name, f] : fixtures) {
-    INFO(name);
-    const std::string path = (dir / (name + ".obj")).string();
-    write_obj(path, {symhex::Component{name, "", 0, f.mesh}});
-    const Json rep = mesh_model(path, "fine", "emr_fx_" + name, {"--size", "3"});
-    check_meshed_part_clean(rep);
-    check_complete(rep);
-    CHECK(rep["check"]["volume"].get<double>() == Approx(f.faceted_volume).epsilon(0.01));
-  }
+  const std::string path = (dir / (name + ".obj")).string();
+  symhex::models::write_obj(path, {symhex::Component{name, "", 0, f.mesh}});
+  const Json rep = mesh_model(path, "fine", "emr_fx_" + name, {"--size", "3"});
+  check_meshed_part_clean(rep);
+  check_complete(rep);
+  CHECK(rep["check"]["volume"].get<double>() == Approx(f.faceted_volume).epsilon(0.01));
+}
+}  // namespace
+
+// The hole bottom (z = 4) is a feature level: the column is two segments, the hole's quads
+// masked in the drilled one only.
+TEST_CASE("symhex mesh: a flange with blind holes", "[sweep][cli][emr]") {
+  check_fixture_complete("blind", symhex::models::make_blind_holes(8, 180, 24, 6.0));
+}
+
+// Known failure (session 3): the counterbore step is found as a level (two segments), but at
+// --size 3 moving the through hole's loop onto the bottom cap's section inverts a
+// cross-section quad (layer 0, quad 162): the column is left out.
+TEST_CASE("symhex mesh: a flange with counterbored holes", "[sweep][cli][emr][!mayfail]") {
+  check_fixture_complete("counterbored", symhex::models::make_counterbored_holes(8, 180, 24, 6.0, 4.0));
 }

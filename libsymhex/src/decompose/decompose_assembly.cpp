@@ -128,6 +128,36 @@ std::pair<double, double> covering_arc(std::vector<double> th) {
   return {lo, kTwoPi - best_gap};
 }
 
+/// Faces whose (r, z) image lies on the footprint's outline (flat blind-hole bottoms and
+/// counterbore steps: their triangles' images are segments on the outline, so the footprint
+/// does not list them) are added to `faces` when they belong to a cyclic group of the
+/// footprint's faces and lie within its (r, z) box: they give the feature's levels.
+void add_group_faces_on_outline(const Footprint& fp, const ComponentSymmetry& cs, const TriangleMesh& mesh,
+                                const CylindricalFrame& frame, double tol_abs, std::set<std::int32_t>& faces) {
+  std::set<int> groups;
+  for (auto f : faces)
+    if (f >= 0 && f < static_cast<std::int32_t>(cs.faces.size()) && cs.faces[f].group >= 0) groups.insert(cs.faces[f].group);
+  if (groups.empty()) return;
+  double r0 = 1e300, r1 = -1e300, z0 = 1e300, z1 = -1e300;
+  for (const auto& L : fp.loops)
+    for (const Vec2& p : L) { r0 = std::min(r0, p.x); r1 = std::max(r1, p.x); z0 = std::min(z0, p.y); z1 = std::max(z1, p.y); }
+  std::map<std::int32_t, bool> inside;  // candidate face -> every vertex inside the box so far
+  for (std::size_t t = 0; t < mesh.triangles.size() && t < cs.triangle_face.size(); ++t) {
+    const std::int32_t f = cs.triangle_face[t];
+    if (faces.count(f) || f < 0 || f >= static_cast<std::int32_t>(cs.faces.size()) || !groups.count(cs.faces[f].group)) continue;
+    bool in = true;
+    for (int k = 0; k < 3; ++k) {
+      const Cylindrical c = frame.to_cylindrical(mesh.vertices[mesh.triangles[t][k]]);
+      in = in && c.r >= r0 - tol_abs && c.r <= r1 + tol_abs && c.z >= z0 - tol_abs && c.z <= z1 + tol_abs;
+    }
+    auto it = inside.find(f);
+    if (it == inside.end()) inside[f] = in;
+    else it->second = it->second && in;
+  }
+  for (const auto& [f, in] : inside)
+    if (in) faces.insert(f);
+}
+
 }  // namespace
 
 Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, const MeridianArrangement& arr,
@@ -233,6 +263,7 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
     const ComponentSymmetry& cs = cls.components[fp.component];
     const TriangleMesh& mesh = assembly.components[fp.component].mesh;
     std::set<std::int32_t> faces(fp.faces.begin(), fp.faces.end());
+    add_group_faces_on_outline(fp, cs, mesh, frame, tol.contact_abs(), faces);
     // Normal deviations and the master instance's angles.
     double area = 0, dev_z = 0, dev_c = 0, mean_z = 0, mean_c = 0;
     std::vector<double> master_theta;
