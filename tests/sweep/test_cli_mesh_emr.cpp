@@ -87,9 +87,9 @@ TEST_CASE("symhex mesh: the stack through the EMR is complete and clean in both 
   }
 }
 
-// Known failure (end of session 2): engine5 stops with "quadmesh: component 'casing' cell 5
-// region 7: cannot mesh without an inverted quad" (the casing column's slanted side, issue 8).
-TEST_CASE("symhex mesh: every bundled example, both intents: what is meshed is clean", "[sweep][cli][emr][slow][!mayfail]") {
+// engine5 used to stop with "quadmesh: component 'casing' cell 5 region 7: cannot mesh without
+// an inverted quad" (the casing column's slanted side); with the widened strips it completes.
+TEST_CASE("symhex mesh: every bundled example, both intents: what is meshed is clean", "[sweep][cli][emr][slow]") {
   for (const char* model : {"flange", "hub_casing", "discs_c10_c4", "engine5"})
     for (const char* intent : {"fine", "coarse"}) {
       INFO(model << " " << intent);
