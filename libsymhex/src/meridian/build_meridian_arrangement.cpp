@@ -1,5 +1,5 @@
 // The CGAL part of the meridian stage: snapped profiles and footprints in one exact
-// Arrangement_2 (Epeck), footprints and overlap checks with Polygon_set_2.
+// Arrangement_2 (Epeck) and overlap checks with Polygon_set_2 (footprints: compute_footprints.cpp).
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
@@ -13,6 +13,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "meridian/compute_footprints.h"
 #include "meridian/mesh_adjacency.h"
 #include "meridian/profile_chains.h"
 #include "symhex/core/error.h"
@@ -194,84 +195,6 @@ void snap_polylines(std::vector<Polyline>& lines, double tol) {
   }
 }
 
-std::vector<Footprint> compute_footprints(const TriangleMesh& mesh, std::int32_t component, const CylindricalFrame& frame,
-                                          const MeridianComponentInput& in, const Tolerance& tol) {
-  std::vector<Polygon> tris;
-  std::vector<std::int32_t> tri_face;
-  const double min_area = tol.floor_abs() * tol.floor_abs() * 16;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const std::int32_t f = in.triangle_face[t];
-    if (in.face_role[f] != MeridianFaceRole::kFootprint) continue;
-    Vec2 q[3];
-    for (int k = 0; k < 3; ++k) {
-      Cylindrical c = frame.to_cylindrical(mesh.vertices[mesh.triangles[t][k]]);
-      q[k] = {c.r, c.z};
-    }
-    const double a = 0.5 * cross(q[1] - q[0], q[2] - q[0]);
-    if (std::abs(a) <= min_area) continue;
-    Polygon poly;
-    poly.push_back(to_point(q[0]));
-    if (a > 0) { poly.push_back(to_point(q[1])); poly.push_back(to_point(q[2])); }
-    else { poly.push_back(to_point(q[2])); poly.push_back(to_point(q[1])); }
-    tris.push_back(poly);
-    tri_face.push_back(f);
-  }
-  std::vector<Footprint> out;
-  if (tris.empty()) return out;
-  PolygonSet ps;
-  ps.join(tris.begin(), tris.end());
-  std::vector<PolygonWithHoles> pwh;
-  ps.polygons_with_holes(std::back_inserter(pwh));
-  // The images of the instances of a pattern coincide up to rounding: drop vertices closer
-  // than the floor to their predecessor and those on a straight line within it.
-  const double eps = 10 * tol.floor_abs();
-  auto clean = [&](std::vector<Vec2> L) {
-    for (bool changed = true; changed && L.size() > 3;) {
-      changed = false;
-      for (std::size_t i = 0; i < L.size() && L.size() > 3; ++i) {
-        const Vec2 a = L[(i + L.size() - 1) % L.size()], b = L[i], c = L[(i + 1) % L.size()];
-        if (norm(b - a) <= eps || detail::point_segment_distance(b, a, c) <= eps) {
-          L.erase(L.begin() + i);
-          changed = true;
-          --i;
-        }
-      }
-    }
-    return L;
-  };
-  for (const auto& p : pwh) {
-    Footprint fp;
-    fp.component = component;
-    std::vector<Vec2> outer;
-    for (auto v = p.outer_boundary().vertices_begin(); v != p.outer_boundary().vertices_end(); ++v) outer.push_back(to_vec(*v));
-    fp.loops.push_back(clean(outer));
-    fp.area = CGAL::to_double(p.outer_boundary().area());
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) {
-      std::vector<Vec2> hole;
-      for (auto v = h->vertices_begin(); v != h->vertices_end(); ++v) hole.push_back(to_vec(*v));
-      fp.loops.push_back(clean(hole));
-      fp.area += CGAL::to_double(h->area());
-    }
-    // Faces whose triangles fall in this footprint, and their orders.
-    std::vector<std::int32_t> faces;
-    for (std::size_t k = 0; k < tris.size(); ++k) {
-      const Point c = CGAL::centroid(tris[k][0], tris[k][1], tris[k][2]);
-      if (p.outer_boundary().bounded_side(c) != CGAL::ON_UNBOUNDED_SIDE) faces.push_back(tri_face[k]);
-    }
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    fp.faces = faces;
-    int order = 0;
-    for (auto f : faces) {
-      int o = in.face_order.empty() ? 1 : std::max(1, in.face_order[f]);
-      order = std::gcd(order, o);
-    }
-    fp.order = std::max(order, 1);
-    out.push_back(std::move(fp));
-  }
-  return out;
-}
-
 }  // namespace
 
 MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const Axis& axis,
@@ -295,7 +218,9 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
     out.profiles.push_back(detail::assemble_component_profile(chains, static_cast<std::int32_t>(c), all_rev, tol));
     out.chains.insert(out.chains.end(), chains.begin(), chains.end());
     if (options.compute_footprints && !all_rev) {
-      auto fps = compute_footprints(mesh, static_cast<std::int32_t>(c), frame, inputs[c], tol);
+      auto fps = options.footprint_method == FootprintMethod::kJoin
+                     ? detail::compute_footprints_by_join(mesh, static_cast<std::int32_t>(c), frame, inputs[c], tol)
+                     : detail::compute_footprints(mesh, static_cast<std::int32_t>(c), frame, inputs[c], tol);
       out.footprints.insert(out.footprints.end(), fps.begin(), fps.end());
     }
   }

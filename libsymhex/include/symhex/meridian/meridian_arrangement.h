@@ -40,10 +40,22 @@ struct MeridianComponentInput {
 /// for inputs known to be axisymmetric; the pipeline uses the classification instead.
 MeridianComponentInput make_revolution_input(const TriangleMesh& mesh, double sharp_angle_rad = 0.5);
 
+/// How a component's footprints (the union of its footprint triangles' (r, z) images) are
+/// built; both give the same regions.
+enum class FootprintMethod : std::int32_t {
+  /// Default: only the image edges across which the cover count changes (boundary and fold
+  /// edges of the footprint faces) go into one exact arrangement; near-linear in the triangles.
+  kOutline = 0,
+  /// The reference: one exact Polygon_set_2 join of every triangle image (minutes and
+  /// gigabytes on fine meshes whose images nearly coincide).
+  kJoin = 1,
+};
+
 struct MeridianOptions {
   ToleranceOptions tolerance;        ///< see tolerance.h
   double simplify_factor = 1.0;      ///< chains are simplified within factor · local tolerance
   bool compute_footprints = true;    ///< union of the (r, z) images of footprint faces
+  FootprintMethod footprint_method = FootprintMethod::kOutline;
 };
 
 /// The (r, z) image of one face of revolution, ordered from one boundary circle to the other.
