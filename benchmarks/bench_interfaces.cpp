@@ -1,9 +1,11 @@
 // The interface stage (issue 7): on the bundled engine5 and on procedural lug/casing contacts
 // of about 1e4, 5e4 and 2e5 contact triangles; the predicate path, the Nef path on the sector
 // zone, and CGAL PMP::corefine of the two whole meshes, side by side. Each method runs in a
-// forked child so its peak memory is its own (peak_mb includes the inherited baseline_mb).
+// forked child; the child resets its peak RSS (/proc/self/clear_refs "5") and reports
+// extra_mb = VmHWM at the end − VmRSS at the start: the method's own memory (peak_mb, the
+// child's ru_maxrss, includes the pages inherited from the parent).
 //
-// CSV on stdout: case,triangles,contact_triangles,method,seconds,peak_mb,baseline_mb,area,note
+// CSV on stdout: case,triangles,contact_triangles,method,seconds,peak_mb,baseline_mb,extra_mb,area,note
 // Usage: bench_interfaces [--quick]   (--quick: the 1e4 case and engine5 only)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -42,10 +44,23 @@ long rss_kb() {
   return kb;
 }
 
+long status_kb(const char* key) {
+  FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0;
+  char line[256];
+  long kb = 0;
+  const std::size_t n = std::strlen(key);
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, key, n) == 0) kb = std::atol(line + n);
+  std::fclose(f);
+  return kb;
+}
+
 struct Measured {
   double seconds = -1, value = 0;
   long peak_kb = 0;
   bool ok = false;
+  double extra_kb = -1;
 };
 
 // Runs fn in a child; fn returns {seconds, value}.
@@ -55,11 +70,17 @@ Measured in_child(const std::function<std::pair<double, double>()>& fn) {
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);
-    double out[2] = {-1, 0};
+    double out[3] = {-1, 0, -1};
+    if (FILE* c = std::fopen("/proc/self/clear_refs", "w")) {  // reset VmHWM to the current RSS
+      std::fputs("5", c);
+      std::fclose(c);
+    }
+    const long rss0 = status_kb("VmRSS:");
     try {
       const auto r = fn();
       out[0] = r.first;
       out[1] = r.second;
+      out[2] = static_cast<double>(status_kb("VmHWM:") - rss0);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_interfaces: %s\n", e.what());
     }
@@ -67,7 +88,7 @@ Measured in_child(const std::function<std::pair<double, double>()>& fn) {
     _exit(0);
   }
   close(fds[1]);
-  double in[2] = {-1, 0};
+  double in[3] = {-1, 0, -1};
   Measured m;
   m.ok = read(fds[0], in, sizeof in) == sizeof in && in[0] >= 0;
   close(fds[0]);
@@ -76,6 +97,7 @@ Measured in_child(const std::function<std::pair<double, double>()>& fn) {
   wait4(pid, &status, 0, &ru);
   m.seconds = in[0];
   m.value = in[1];
+  m.extra_kb = in[2];
   m.peak_kb = ru.ru_maxrss;
   return m;
 }
@@ -124,8 +146,8 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
     if (i.method != "meridian") area3d += i.area;
   const std::size_t tris = a.triangle_count();
   auto row = [&](const char* method, const Measured& r, const std::string& note) {
-    std::printf("%s,%zu,%lld,%s,%.4f,%.1f,%.1f,%.8g,%s\n", name.c_str(), tris, contact, method, r.seconds,
-                r.peak_kb / 1024.0, base / 1024.0, r.value, note.c_str());
+    std::printf("%s,%zu,%lld,%s,%.4f,%.1f,%.1f,%.1f,%.8g,%s\n", name.c_str(), tris, contact, method, r.seconds,
+                r.peak_kb / 1024.0, base / 1024.0, r.extra_kb / 1024.0, r.value, note.c_str());
     std::fflush(stdout);
   };
   row("classify", {t_classify, 0, 0, true}, "not part of the stage");
@@ -174,7 +196,7 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
-  std::printf("case,triangles,contact_triangles,method,seconds,peak_mb,baseline_mb,area,note\n");
+  std::printf("case,triangles,contact_triangles,method,seconds,peak_mb,baseline_mb,extra_mb,area,note\n");
   bench_case("engine5", m::build_example("engine5.obj"));
   bench_case("lugs_1e4", lug_contact(180, 18));
   if (!quick) {

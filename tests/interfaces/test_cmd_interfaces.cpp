@@ -108,3 +108,24 @@ TEST_CASE("symhex interfaces on hub_casing twice: identical report.json and impr
   CHECK(vtps[0].size() == vtps[1].size());
   CHECK(vtps[0] == vtps[1]);
 }
+
+TEST_CASE("symhex interfaces reports every imprint as an (r, z) chain", "[interfaces][cli]") {
+  const auto dir = test::fresh_dir("cmd_if_rz");
+  const auto r = test::run_symhex({"interfaces", test::bundled_example("hub_casing.obj").string(), "--axis", "0,0,0,0,0,1",
+                                   "--out", dir.string(), "--quiet"});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Json report = Json::parse(test::read_text(dir / "report.json"));
+  const Json& imprints = report["interfaces"][0]["imprints"];
+  REQUIRE(imprints.size() == 2);  // the pad outline and its pocket, in the master sector
+  for (const auto& c : imprints) {
+    REQUIRE(c["rz"].size() == c["points"].size());
+    for (std::size_t k = 0; k < c["rz"].size(); ++k) {
+      const auto& p = c["points"][k];
+      const double rr = std::hypot(p[0].get<double>(), p[1].get<double>());
+      CHECK(c["rz"][k][0].get<double>() == Approx(rr).epsilon(1e-9));
+      CHECK(c["rz"][k][1].get<double>() == Approx(p[2].get<double>()).margin(1e-9));
+      CHECK(rr == Approx(50).margin(1e-6));  // on the casing bore
+    }
+  }
+}

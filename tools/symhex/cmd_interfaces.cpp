@@ -55,6 +55,22 @@ int run_interfaces(const std::vector<std::string>& argv) {
   for (std::size_t c = 0; c < comps.size(); ++c) comps[c]["order"] = cls.components[c].order;
   report["components"] = comps;
   report["interfaces"] = interfaces_json(found, m);
+  // The imprints as curves for decomposition (issue 7 item 3): (r, z) for every interface,
+  // beside the master sector's 3D polylines of the 3D ones.
+  for (std::size_t k = 0; k < found.interfaces.size(); ++k) {
+    const Interface3D& i = found.interfaces[k];
+    Json& j = report["interfaces"][k];
+    if (!j.contains("imprints")) j["imprints"] = Json::array();
+    for (std::size_t c = 0; c < i.imprints.size(); ++c) {
+      Json rz = Json::array();
+      for (const Vec2& p : i.imprints[c].rz) rz.push_back({p.x, p.y});
+      if (c < j["imprints"].size()) {
+        j["imprints"][c]["rz"] = rz;
+      } else {
+        j["imprints"].push_back({{"closed", i.imprints[c].closed}, {"rz", rz}});
+      }
+    }
+  }
   report["contact_tolerance"] = found.contact_tolerance_abs;
   report["contact_triangles"] = found.contact_triangles;
   report["meridian"] = meridian_json(m, input.assembly);

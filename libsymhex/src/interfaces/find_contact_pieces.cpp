@@ -96,7 +96,6 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
   std::sort(pairs.begin(), pairs.end());
 
   const K::Orientation_3 orientation;
-  const K::Do_intersect_3 do_intersect;
   for (const auto& [ia, ib] : pairs) {
     const std::int32_t ta = a.triangles[ia], tb = b.triangles[ib];
     const auto pa = corners(*a.mesh, ta), pb = corners(*b.mesh, tb);
@@ -107,27 +106,8 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     const double ntol =
         std::clamp(0.5 * (facet_angle(a, ia) + facet_angle(b, ib)), params.min_normal_rad, params.max_normal_rad);
     const double tol = params.contact_abs + sagitta(a, ia) + sagitta(b, ib);
-    auto crossing = [&] {
-      // Only a triangle reaching through the other's plane deeper than the tolerance can
-      // witness a penetration; touching pairs (the common case) skip the exact test.
-      auto deep = [&](const std::array<Vec3, 3>& q, const Vec3& o, const Vec3& n) {
-        double lo = 0, hi = 0;
-        for (const Vec3& v : q) {
-          const double s = dot(v - o, n);
-          lo = std::min(lo, s);
-          hi = std::max(hi, s);
-        }
-        return lo < 0 && hi > 0 && std::max(hi, -lo) > params.contact_abs;
-      };
-      if (!deep(pb, pa[0], na) && !deep(pa, pb[0], nb)) return;
-      const K::Triangle_3 x(to_point(pa[0]), to_point(pa[1]), to_point(pa[2]));
-      const K::Triangle_3 y(to_point(pb[0]), to_point(pb[1]), to_point(pb[2]));
-      if (do_intersect(x, y)) result.crossings.emplace_back(ta, tb);
-    };
-    if (d >= 0 || std::acos(std::clamp(-d, -1.0, 1.0)) > ntol) {
-      crossing();
-      continue;
-    }
+    // Pairs that are no contact are left to find_crossings (interpenetration, whole meshes).
+    if (d >= 0 || std::acos(std::clamp(-d, -1.0, 1.0)) > ntol) continue;
     bool exact = true;
     for (int k = 0; k < 3 && exact; ++k)
       exact = orientation(to_point(pa[0]), to_point(pa[1]), to_point(pa[2]), to_point(pb[k])) == CGAL::COPLANAR;
@@ -142,10 +122,7 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     poly = clip_left(poly, q0, q1);
     if (poly.size() >= 3) poly = clip_left(poly, q1, q2);
     if (poly.size() >= 3) poly = clip_left(poly, q2, q0);
-    if (poly.size() < 3) {
-      if (!exact) crossing();
-      continue;
-    }
+    if (poly.size() < 3) continue;
     const double area = area2(poly);
     RawPiece piece;
     piece.ta = ta;
@@ -163,10 +140,7 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
       piece.polygon_b.push_back(p + na * t);
     }
     piece.deviation = exact ? 0 : dev;
-    if (!exact && dev > tol) {
-      crossing();
-      continue;
-    }
+    if (!exact && dev > tol) continue;
     if (area <= params.min_piece_area) continue;
     result.pieces.push_back(std::move(piece));
   }
@@ -187,23 +161,29 @@ std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const Triangle
                            [&](const Box& x, const Box& y) { pairs.emplace_back(x.info(), y.info()); });
   std::sort(pairs.begin(), pairs.end());
   const K::Do_intersect_3 do_intersect;
-  // Only a triangle reaching through the other's plane deeper than the tolerance can witness
-  // a penetration; touching pairs (the common case) skip the exact test.
-  auto deep = [&](const std::array<Vec3, 3>& q, const std::array<Vec3, 3>& p) {
+  // Two triangles cross only if each has vertices strictly on both sides of the other's
+  // plane, and only one reaching through deeper than the tolerance can witness a
+  // penetration; touching pairs (the common case: coplanar, or an edge on a face) skip the
+  // exact test.
+  auto extent = [&](const std::array<Vec3, 3>& q, const std::array<Vec3, 3>& p, double& lo, double& hi) {
     const Vec3 nr = cross(p[1] - p[0], p[2] - p[0]);
     const double len = norm(nr);
+    lo = hi = 0;
     if (len == 0) return false;
-    double lo = 0, hi = 0;
     for (const Vec3& v : q) {
       const double s = dot(v - p[0], nr) / len;
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
-    return lo < 0 && hi > 0 && std::max(hi, -lo) > contact_abs;
+    return true;
   };
+  const double touch = 1e-3 * contact_abs;
   for (const auto& [ia, ib] : pairs) {
     const auto pa = corners(a, static_cast<std::int32_t>(ia)), pb = corners(b, static_cast<std::int32_t>(ib));
-    if (!deep(pb, pa) && !deep(pa, pb)) continue;
+    double lo_b, hi_b, lo_a, hi_a;  // pb about pa's plane, pa about pb's plane
+    if (!extent(pb, pa, lo_b, hi_b) || !extent(pa, pb, lo_a, hi_a)) continue;
+    if (!(lo_b < -touch && hi_b > touch && lo_a < -touch && hi_a > touch)) continue;
+    if (std::max(hi_b, -lo_b) <= contact_abs && std::max(hi_a, -lo_a) <= contact_abs) continue;
     const K::Triangle_3 x(to_point(pa[0]), to_point(pa[1]), to_point(pa[2]));
     const K::Triangle_3 y(to_point(pb[0]), to_point(pb[1]), to_point(pb[2]));
     if (x.is_degenerate() || y.is_degenerate()) continue;

@@ -186,12 +186,16 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
   auto cls_of = [&](int c, int t) { return classification.components[c].faces[face_of(c, t)].cls; };
 
   // ---- interpenetration: every pair whose boxes meet, whatever the zones ----
-  std::vector<detail::FacetCurvature> curvature(nc);
-  for (std::size_t c = 0; c < nc; ++c)
-    curvature[c] = detail::measure_facet_curvature(assembly.components[c].mesh, options.max_normal_tolerance_rad);
+  // Facet angles and sagittas, measured for a component when it is first needed.
+  std::vector<detail::FacetCurvature> curvature_of(nc);
+  auto curvature = [&](std::size_t c) -> const detail::FacetCurvature& {
+    if (curvature_of[c].angle_rad.size() != assembly.components[c].mesh.triangles.size())
+      curvature_of[c] = detail::measure_facet_curvature(assembly.components[c].mesh, options.max_normal_tolerance_rad);
+    return curvature_of[c];
+  };
   auto sagitta = [&](std::size_t c, std::int32_t t) {
     const double axial = ext[c].r_max[t] * (1 - std::cos(std::min(ext[c].span[t], M_PI / 2) / 2));
-    return std::max(axial, curvature[c].sagitta_abs[t]);
+    return std::max(axial, curvature(c).sagitta_abs[t]);
   };
   {
     std::vector<BBox> boxes(nc);
@@ -307,8 +311,8 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
         side[s].triangles.push_back(static_cast<std::int32_t>(t));
         side[s].span_rad.push_back(std::min(e.span[t], M_PI));
         side[s].r_max.push_back(e.r_max[t]);
-        side[s].facet_rad.push_back(curvature[comp[s]].angle_rad[t]);
-        side[s].facet_sagitta.push_back(curvature[comp[s]].sagitta_abs[t]);
+        side[s].facet_rad.push_back(curvature(comp[s]).angle_rad[t]);
+        side[s].facet_sagitta.push_back(curvature(comp[s]).sagitta_abs[t]);
       }
     }
     result.contact_triangles += static_cast<std::int64_t>(side[0].triangles.size() + side[1].triangles.size());

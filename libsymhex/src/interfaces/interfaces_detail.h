@@ -49,9 +49,7 @@ struct RawPiece {
 };
 
 struct PredicateResult {
-  std::vector<RawPiece> pieces;
-  /// Pairs that cross transversally (or meet off the contact tolerance); checked for depth.
-  std::vector<std::pair<std::int32_t, std::int32_t>> crossings;
+  std::vector<RawPiece> pieces;  ///< interpenetration is find_crossings' (whole meshes)
 };
 
 /// The predicate path on one zone (box_intersection_d + exact coplanarity + tolerant test).
