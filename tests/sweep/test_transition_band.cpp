@@ -8,6 +8,8 @@
 #include "symhex/core/error.h"
 #include "symhex/sweep/mesh_transition_band.h"
 #include "symhex/sweep/revolve_quad_mesh.h"
+#include "decompose/plan_transition_bands.h"
+#include "sweep/place_band_cap_nodes.h"
 
 using namespace symhex;
 
@@ -408,4 +410,51 @@ TEST_CASE("transition band: 0 or 2 buffer rows, and a band without templates", "
   CHECK(r.mesh.hex_count() == 24);
   CHECK(r.direct_hexahedra == 0);
   CHECK(check_hex_mesh(r.mesh).ok());
+}
+
+// The decomposition grades a band by detail::grade_band_rows (rows against the fine edge at
+// the fine side) and may shrink it to half that thickness when room is short: the band
+// meshes above 0.3 for the cases the bundled models make (hub_casing 90 -> 30 beside the C10
+// pads at r = 40 inward and r = 50 outward, engine5 60 -> 20 at r = 80 inward), at scale 1 and 0.5.
+TEST_CASE("transition band graded as the decomposition grades it, full and half thickness", "[sweep]") {
+  struct Case { int m_fine, m_coarse; double r_fine; bool outward; };
+  for (const Case& k : {Case{90, 30, 40, false}, Case{90, 30, 50, true}, Case{60, 20, 80, false}, Case{84, 42, 110, false},
+                        Case{60, 10, 30, true}})
+    for (double scale : {1.0, 0.5}) {
+      INFO(k.m_fine << " -> " << k.m_coarse << " at r " << k.r_fine << (k.outward ? " outward" : " inward") << ", scale " << scale);
+      TransitionMeshInput in;
+      in.steps = plan_transition_steps(k.m_fine, k.m_coarse);
+      in.fine_divisions = k.m_fine;
+      in.buffer_rows = 1;
+      const double w0 = 2 * M_PI * k.r_fine / k.m_fine;
+      const auto f = detail::grade_band_rows(in.steps, w0);
+      const double T = scale * detail::measure_band_thickness(in.steps, w0);
+      const int lines = 4;
+      for (int l = 0; l < lines; ++l) {
+        std::vector<Vec2> line;
+        for (double fr : f) line.push_back({k.r_fine + (k.outward ? 1 : -1) * T * fr, w0 * l});
+        in.lines.push_back(line);
+      }
+      const TransitionMeshResult r = mesh_transition_band(Axis{}, in);
+      const CheckResult c = check_hex_mesh(r.mesh);
+      report("graded " + std::to_string(k.m_fine) + "->" + std::to_string(k.m_coarse) + " scale " + std::to_string(scale), r, c);
+      require_conformal(c);
+      CHECK(c.min_scaled_jacobian >= 0.3);
+    }
+}
+
+TEST_CASE("place_band_cap_nodes: graded nodes along a polyline, from either end", "[sweep]") {
+  const std::vector<Vec2> line{{0, 0}, {1, 0}, {1, 3}};  // length 4
+  const std::vector<double> f{0, 0.25, 0.5, 1};
+  const auto a = detail::place_band_cap_nodes(line, true, f);
+  REQUIRE(a.size() == 2);
+  CHECK(a[0].x == Approx(1));
+  CHECK(a[0].y == Approx(0).margin(1e-12));
+  CHECK(a[1].x == Approx(1));
+  CHECK(a[1].y == Approx(1));
+  // Fine side at the far end: distances 1 and 2 from (1, 3), listed in the polyline's order.
+  const auto b = detail::place_band_cap_nodes(line, false, f);
+  REQUIRE(b.size() == 2);
+  CHECK(b[0].y == Approx(1));
+  CHECK(b[1].y == Approx(2));
 }

@@ -68,6 +68,12 @@ int run_decompose(const std::vector<std::string>& argv) {
                {"order", c.order},     {"volume", c.volume},       {"revolved_volume", c.revolved_volume},
                {"angular_group", c.angular_group}};
     if (c.column >= 0) cj["column"] = c.column;
+    if (c.transition >= 0 && c.transition < static_cast<std::int32_t>(emr.transitions.size())) {
+      const TransitionBand& t = emr.transitions[c.transition];
+      cj["transition"] = {{"fine_group", t.fine_group},         {"coarse_group", t.coarse_group},
+                          {"fine_divisions", t.fine_divisions}, {"coarse_divisions", t.coarse_divisions},
+                          {"steps", t.steps}};
+    }
     if (!c.note.empty()) cj["note"] = c.note;
     cells.push_back(cj);
   }

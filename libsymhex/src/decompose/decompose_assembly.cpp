@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "decompose/decompose_detail.h"
+#include "decompose/plan_transition_bands.h"
 #include "symhex/core/error.h"
 
 namespace symhex {
@@ -130,8 +131,11 @@ std::pair<double, double> covering_arc(std::vector<double> th) {
 
 }  // namespace
 
-Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, const MeridianArrangement& arr,
-                       const DecomposeOptions& options, const ProgressFn& progress) {
+namespace {
+
+// One decomposition pass; `bands` (coarse intent) are inserted as transition cells.
+Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const MeridianArrangement& arr,
+                   const DecomposeOptions& options, const ProgressFn& progress, const std::vector<detail::BandPlan>& bands) {
   if (cls.components.size() != assembly.components.size())
     throw InternalError("decompose_assembly: one classified component per assembly component expected");
   const Tolerance tol(assembly.bbox(), options.tolerance);
@@ -505,6 +509,7 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
         const double m = 0.01 * (rbox[r].max.y - rbox[r].min.y) + eps;
         cuts.push_back({{r_core, rbox[r].min.y - m}, {r_core, rbox[r].max.y + m}, CellEdgeRole::kCoreRim});
       }
+  detail::append_band_cuts(bands, cuts);
   // Where a cut runs along an arrangement edge (within the contact tolerance), the edge
   // serves as that piece of the cut: only the uncovered pieces are inserted, ending on the
   // edge's own vertices (no sliver between two nearly coincident lines).
@@ -553,6 +558,8 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
       }
     }
     k.component = rcomp[r];
+    for (std::size_t b = 0; b < bands.size(); ++b)
+      if (detail::band_contains(bands[b], p)) { k.kind = 3; k.column = static_cast<std::int32_t>(b); return k; }
     k.may_be_sliver = rfoot_only[r];  // footprint material outside every column: a sliver unless it is thick
     if (r_core > 0 && p.x < r_core && rtouch[r]) k.kind = 2;
     return k;
@@ -581,6 +588,9 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
       auto it = revolve_cell.find(k.component);
       if (it == revolve_cell.end()) it = revolve_cell.emplace(k.component, new_cell(CellKind::kRevolve, k.component)).first;
       cell = it->second;
+    } else if (k.kind == 3) {
+      cell = new_cell(CellKind::kTransition, k.component);
+      emr.cells[cell].transition = k.column;
     } else if (k.kind == 2) {
       cell = new_cell(CellKind::kCore, k.component);
     } else {
@@ -680,8 +690,13 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
   for (std::size_t r = 0; r < g.regions.size(); ++r)
     for (const auto& Lp : g.regions[r].loops)
       for (const auto& u : Lp) edge_regions[u.edge].push_back(static_cast<std::int32_t>(r));
-  for (const auto& er : edge_regions)
-    for (std::size_t i = 1; i < er.size(); ++i) {
+  std::vector<std::int32_t> band_of_region(g.regions.size(), -1);
+  for (std::size_t r = 0; r < g.regions.size(); ++r)
+    if (keys[r].kind == 3) band_of_region[r] = keys[r].column;
+  const auto band_coarse = detail::find_band_coarse_edges(g, band_of_region, bands, std::max(eps, tol.contact_abs()));
+  for (std::size_t e = 0; e < edge_regions.size(); ++e)
+    for (std::size_t i = 1; i < edge_regions[e].size() && !band_coarse[e]; ++i) {
+      const auto& er = edge_regions[e];
       const auto a = find(g.regions[er[0]].cell), b = find(g.regions[er[i]].cell);
       if (a != b) parent[a] = b;
     }
@@ -835,6 +850,18 @@ Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, cons
   if (total > 0) emr.volume_fractions = {axi / total, cyc / total, tra / total, res / total};
   if (progress) progress("decompose", 1.0);
   return emr;
+}
+
+}  // namespace
+
+Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, const MeridianArrangement& arr,
+                       const DecomposeOptions& options, const ProgressFn& progress) {
+  Emr emr = decompose_pass(assembly, cls, arr, options, progress, {});
+  if (options.intent != SimulationIntent::kCoarse) return emr;
+  const Tolerance tol(assembly.bbox(), options.tolerance);
+  return detail::insert_transition_bands(
+      std::move(emr), [&](const std::vector<detail::BandPlan>& b) { return decompose_pass(assembly, cls, arr, options, progress, b); },
+      std::max({tol.contact_abs(), tol.floor_abs() * 10, 1e-9 * tol.diagonal()}));
 }
 
 }  // namespace symhex

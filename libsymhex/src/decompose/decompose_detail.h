@@ -21,7 +21,7 @@ struct CutSegment {
 /// unlabelled edges. component -1: void (not emitted).
 struct FaceKey {
   std::int32_t component = -1;
-  std::int32_t kind = 0;     ///< 0 revolve, 1 column segment, 2 core
+  std::int32_t kind = 0;     ///< 0 revolve, 1 column segment, 2 core, 3 transition band (column = band index)
   std::int32_t column = -1;  ///< column index (kind 1)
   std::int32_t level = -1;   ///< level interval inside the column (kind 1)
   /// The face lies in a footprint region outside every column: dropped when it is a sliver

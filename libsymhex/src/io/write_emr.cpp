@@ -191,7 +191,7 @@ std::string emr_json(const Emr& emr, const std::vector<std::string>& names) {
     for (const auto& side : t.sides) sides.push_back(uses_json(side));
     trans.push_back({{"cell", t.cell}, {"region", t.region}, {"sides", sides}, {"fine_group", t.fine_group},
                      {"coarse_group", t.coarse_group}, {"fine_divisions", t.fine_divisions},
-                     {"coarse_divisions", t.coarse_divisions}, {"steps", t.steps}});
+                     {"coarse_divisions", t.coarse_divisions}, {"steps", t.steps}, {"row_fractions", t.row_fractions}});
   }
   j["transitions"] = trans;
 

@@ -178,6 +178,7 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
   for (const TransitionBand& b : emr.transitions) {
     std::vector<std::int32_t> steps = b.steps;
     po.band_rows.push_back(static_cast<int>(steps.size()) + 2);  // one buffer row each side
+    po.band_row_fractions.push_back(b.row_fractions);            // graded (docs/transitions.md)
   }
   const detail::ProfileMesh pm = detail::mesh_cell_graph(assembly, emr, po);
   res.warnings.insert(res.warnings.end(), pm.warnings.begin(), pm.warnings.end());
@@ -313,18 +314,32 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
             throw GeometryError(what + ": no transition band");
           const TransitionBand& band = emr.transitions[cell.transition];
           if (!&mesh_transition_band) throw GeometryError(what + ": transition bands are not meshed in this build yet");
-          const auto rows = region_rows(pm, g, band.region, band.sides, what);
-          TransitionMeshInput in;
-          in.lines.assign(rows.front().size(), {});
-          for (const auto& row : rows)
-            for (std::size_t i = 0; i < row.size(); ++i) in.lines[i].push_back(nodes2d[row[i]]);
+          // Stacked bands are meshed as one by the first of the stack.
+          const std::vector<std::int32_t> members =
+              band.stack.size() > 1 ? band.stack : std::vector<std::int32_t>{cell.transition};
+          if (members.front() != cell.transition) break;
           const GroupList& fine = list_of(band.fine_group);
           const GroupList& coarse = list_of(band.coarse_group);
+          TransitionMeshInput in;
           in.steps = plan_transition_steps(fine.divisions, coarse.divisions);
           in.buffer_rows = 1;
-          if (static_cast<int>(rows.size()) - 1 != static_cast<int>(in.steps.size()) + 2 * in.buffer_rows)
-            throw GeometryError(what + ": its band has " + std::to_string(rows.size() - 1) + " rows, the templates need " +
-                                std::to_string(in.steps.size() + 2));
+          for (std::int32_t m : members) {
+            const TransitionBand& mb = emr.transitions[m];
+            const auto rows = region_rows(pm, g, mb.region, mb.sides, what);
+            if (static_cast<int>(rows.size()) - 1 != static_cast<int>(in.steps.size()) + 2 * in.buffer_rows)
+              throw GeometryError(what + ": its band has " + std::to_string(rows.size() - 1) + " rows, the templates need " +
+                                  std::to_string(in.steps.size() + 2));
+            std::vector<std::vector<Vec2>> lines(rows.front().size());
+            for (const auto& row : rows)
+              for (std::size_t i = 0; i < row.size(); ++i) lines[i].push_back(nodes2d[row[i]]);
+            if (!in.lines.empty()) {
+              if (in.lines.back() != lines.front()) throw GeometryError(what + ": stacked bands do not share their cap");
+              lines.erase(lines.begin());
+            }
+            for (auto& line : lines) in.lines.push_back(std::move(line));
+            in.interval_components.resize(in.lines.size() - 1, emr.cells[mb.cell].component);
+            in.interval_cells.resize(in.lines.size() - 1, mb.cell);
+          }
           if (std::abs(fine.phase - coarse.phase) > 1e-12)
             out.warnings.push_back(what + ": the coarse group's phase differs from the fine group's");
           in.fine_divisions = fine.divisions;
@@ -347,6 +362,9 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
       if (cell.kind == CellKind::kSector && cell.column >= 0) {
         for (const EmrCell& other : emr.cells)
           if (other.kind == CellKind::kSector && other.column == cell.column) out.unmeshed.push_back(other.id);
+      } else if (cell.kind == CellKind::kTransition && cell.transition >= 0 &&
+                 emr.transitions[cell.transition].stack.size() > 1) {
+        for (std::int32_t m : emr.transitions[cell.transition].stack) out.unmeshed.push_back(emr.transitions[m].cell);
       } else {
         out.unmeshed.push_back(cell.id);
       }

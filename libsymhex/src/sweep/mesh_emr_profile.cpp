@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sweep_detail_profile.h"
+#include "sweep/place_band_cap_nodes.h"
 #include "symhex/core/error.h"
 #include "symhex/quadmesh/measure_quad_quality.h"
 
@@ -235,6 +236,15 @@ ProfileMesh mesh_cell_graph(const Assembly& assembly, const Emr& emr, const Prof
       }
       in.curves[c].mode = CurveMode::kIntervals;
       in.curves[c].intervals = rows;
+      if (b < options.band_row_fractions.size() && options.band_row_fractions[b].size() == static_cast<std::size_t>(rows) + 1) {
+        std::vector<Vec2> line{in.points[in.curves[c].start]};
+        line.insert(line.end(), in.curves[c].shape.begin(), in.curves[c].shape.end());
+        line.push_back(in.points[in.curves[c].end]);
+        const EdgeUse& u = band.sides[k].front();
+        const bool along = (pm.edge_forward[u.edge] != 0) != u.reversed;  // the side walks along the curve
+        in.curves[c].mode = CurveMode::kNodes;  // sides[1] walks fine -> coarse, sides[3] coarse -> fine
+        in.curves[c].nodes = place_band_cap_nodes(line, along == (k == 1), options.band_row_fractions[b]);
+      }
     }
   }
 

@@ -447,6 +447,14 @@ TransitionMeshResult mesh_transition_band(const Axis& axis, const TransitionMesh
   }
   mesh.component_ids.assign(nh, input.component);
   mesh.cell_ids.assign(nh, input.cell);
+  // Stacked bands (components stacked cap to cap): ids per line interval.
+  const std::size_t per = strip.size();
+  for (std::size_t l = 0; l + 1 < L; ++l) {
+    if (l < input.interval_components.size())
+      std::fill(mesh.component_ids.begin() + l * per, mesh.component_ids.begin() + (l + 1) * per, input.interval_components[l]);
+    if (l < input.interval_cells.size())
+      std::fill(mesh.cell_ids.begin() + l * per, mesh.cell_ids.begin() + (l + 1) * per, input.interval_cells[l]);
+  }
   mesh.kind_ids.assign(nh, static_cast<std::int32_t>(CellKind::kTransition));
 
   result.min_scaled_jacobian = nh ? worst : 0;

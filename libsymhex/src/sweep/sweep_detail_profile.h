@@ -20,6 +20,9 @@ struct ProfileMeshOptions {
   int max_refinements = 4;
   /// Fixed interval counts of transition bands' linking sides (per band; 0: free).
   std::vector<int> band_rows;
+  /// Per band: its row boundaries 0 .. 1 from the fine side (TransitionBand::row_fractions;
+  /// band_rows + 1 values places the cap nodes graded; empty: equal rows).
+  std::vector<std::vector<double>> band_row_fractions;
 };
 
 struct ProfileMesh {

@@ -164,6 +164,13 @@ struct TransitionBand {
   std::int32_t fine_group = -1, coarse_group = -1;
   std::int32_t fine_divisions = 0, coarse_divisions = 0;
   std::vector<std::int32_t> steps;     ///< per template row: 3 (3:1) or 2 (4:2), fine side first
+  /// Row boundaries across the band, 0 (fine side) .. 1 (coarse side), steps.size() + 3
+  /// values (one buffer row each side); empty: rows of equal height.
+  std::vector<double> row_fractions;
+  /// Bands of stacked components sharing caps (interfaces), in line order (from the cap
+  /// at sides[3] of the first to the cap at sides[1] of the last): meshed as one band by the
+  /// first, so that both sides of a shared cap get the same template nodes. Empty: alone.
+  std::vector<std::int32_t> stack;
 };
 
 /// One cell of the EMR.

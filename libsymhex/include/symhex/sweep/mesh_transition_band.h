@@ -57,6 +57,11 @@ struct TransitionMeshInput {
   /// (bit for bit when the phase is 0).
   std::int32_t component = 0;
   std::int32_t cell = 0;
+  /// Per interval between consecutive lines (lines.size() - 1 values, or empty): the
+  /// component and cell of the hexes swept through it, for bands of stacked components
+  /// meshed as one (their shared caps are one line, so one placement serves both sides).
+  /// Intervals without a value take `component` / `cell`.
+  std::vector<std::int32_t> interval_components, interval_cells;
 };
 
 /// The placement chosen for one template row (docs/transitions.md names the parameters).
