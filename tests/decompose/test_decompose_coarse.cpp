@@ -1,6 +1,7 @@
 // Coarse intent: transition bands placed by the decomposition beside columns (DESIGN.md §2
 // Transitions, docs/transitions.md "Bands in the decomposition").
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -81,9 +82,17 @@ void check_bands(const Emr& e) {
     while (shift < loop.size() && loop[shift].edge != walk[0].edge) ++shift;
     REQUIRE(shift < loop.size());
     for (std::size_t i = 0; i < walk.size(); ++i) CHECK(loop[(shift + i) % loop.size()].edge == walk[i].edge);
-    // Caps are free surface.
+    // Caps are free surface, or (stacked components) an interface with the next band of its stack.
     for (int k : {1, 3})
-      for (const EdgeUse& u : t.sides[k]) CHECK(g.edges[u.edge].role == CellEdgeRole::kBoundary);
+      for (const EdgeUse& u : t.sides[k]) {
+        bool shared = false;
+        for (auto o : t.stack)
+          if (o != static_cast<std::int32_t>(b))
+            for (int j : {1, 3})
+              for (const EdgeUse& v : e.transitions[o].sides[j]) shared = shared || v.edge == u.edge;
+        CHECK((g.edges[u.edge].role == CellEdgeRole::kBoundary || shared));
+      }
+    if (!t.stack.empty()) CHECK(std::find(t.stack.begin(), t.stack.end(), static_cast<std::int32_t>(b)) != t.stack.end());
     // Groups and counts: M_fine = 2^b 3^a M_coarse, the coarse side never finer than the size asks.
     REQUIRE(t.fine_group >= 0);
     REQUIRE(t.coarse_group >= 0);
@@ -197,12 +206,15 @@ TEST_CASE("coarse intent, engine5: a band in the slotted disc; the casing group 
   CHECK(total_volume(e) == Approx(total_volume(r.fine)).epsilon(1e-9));
 }
 
-TEST_CASE("coarse intent, C10/C4 discs: stacked components beside the columns get no band, with a warning", "[decompose][coarse]") {
+// The stacked band beside the C10 column (both discs, outside r = 65) is planned, but each
+// disc's revolve material is one cell, and its parts between and inside the columns stay in
+// the fine group: the band is dropped with the reason.
+TEST_CASE("coarse intent, C10/C4 discs: the revolve cells stay fine, with a warning saying why", "[decompose][coarse]") {
   const Run r = decompose_both(test::bundled_example("discs_c10_c4.obj").string());
   const Emr& e = r.coarse;
   check_bands(e);
   CHECK(e.transitions.empty());
-  CHECK(has_warning(e, "is not one revolve region"));
+  CHECK(has_warning(e, "joined to the column's group elsewhere"));
   CHECK(e.groups.size() == r.fine.groups.size());
   CHECK(e.groups.at(0).divisions == r.fine.groups.at(0).divisions);
 }

@@ -413,14 +413,15 @@ TEST_CASE("transition band: 0 or 2 buffer rows, and a band without templates", "
 }
 
 // The decomposition grades a band by detail::grade_band_rows (rows against the fine edge at
-// the fine side) and may shrink it to half that thickness when room is short: the band
+// the fine side) and may shrink it (to find_min_band_scale) when room is short: the band
 // meshes above 0.3 for the cases the bundled models make (hub_casing 90 -> 30 beside the C10
-// pads at r = 40 inward and r = 50 outward, engine5 60 -> 20 at r = 80 inward), at scale 1 and 0.5.
+// pads at r = 40 inward and r = 50 outward, engine5 60 -> 20 at r = 80 inward), at full and least scale.
 TEST_CASE("transition band graded as the decomposition grades it, full and half thickness", "[sweep]") {
   struct Case { int m_fine, m_coarse; double r_fine; bool outward; };
   for (const Case& k : {Case{90, 30, 40, false}, Case{90, 30, 50, true}, Case{60, 20, 80, false}, Case{84, 42, 110, false},
                         Case{60, 10, 30, true}})
-    for (double scale : {1.0, 0.5}) {
+    for (double scale : {1.0, 0.0}) {
+      if (scale == 0.0) scale = detail::find_min_band_scale(plan_transition_steps(k.m_fine, k.m_coarse));
       INFO(k.m_fine << " -> " << k.m_coarse << " at r " << k.r_fine << (k.outward ? " outward" : " inward") << ", scale " << scale);
       TransitionMeshInput in;
       in.steps = plan_transition_steps(k.m_fine, k.m_coarse);

@@ -146,6 +146,8 @@ std::vector<double> grade_band_rows(const std::vector<std::int32_t>& steps, doub
   return f;
 }
 
+double find_min_band_scale(const std::vector<std::int32_t>& steps) { return steps.size() <= 1 ? 0.5 : 0.75; }
+
 double measure_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge) {
   double t = fine_edge, w = fine_edge;
   for (auto s : steps) {
@@ -285,7 +287,7 @@ std::vector<BandPlan> plan_transition_bands(const Emr& emr, double H, double tol
       }
       const double available = room - 0.5 * H;  // leave some revolve material beyond the band
       const double scale = std::min(1.0, available / T_full);
-      if (!(scale >= 0.5)) {
+      if (!(scale >= find_min_band_scale(steps))) {
         why << "no room (" << fmt(std::max(room, 0.0)) << " before " << (stop.empty() ? "the reach" : stop)
             << "); its group stays fine";
         warnings.push_back(why.str());
@@ -530,7 +532,6 @@ Emr insert_transition_bands(Emr first, const std::function<Emr(const std::vector
     }
     const std::vector<std::int32_t> failed = finish_transition_bands(emr, bands, H, tol, warnings);
     if (failed.empty()) {
-      for (const BandPlan& b : bands) emr.warnings.push_back("coarse intent: " + b.note);
       emr.warnings.insert(emr.warnings.end(), warnings.begin(), warnings.end());
       return emr;
     }

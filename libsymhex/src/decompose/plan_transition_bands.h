@@ -69,6 +69,11 @@ Emr insert_transition_bands(Emr first_pass, const std::function<Emr(const std::v
 /// fine edges high). `fine_edge` is the arc length of one fine division at the band.
 std::vector<double> grade_band_rows(const std::vector<std::int32_t>& steps, double fine_edge);
 
+/// The least fraction of the graded thickness a band may be shrunk to when room is short:
+/// 0.5 with one template row, 0.75 with more (measured: 60 -> 10 at r 30 has min SJ 0.287 at
+/// 0.5, tests/sweep/test_transition_band.cpp).
+double find_min_band_scale(const std::vector<std::int32_t>& steps);
+
 /// Thickness of the graded band: the sum of the rows of grade_band_rows.
 double measure_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge);
 
