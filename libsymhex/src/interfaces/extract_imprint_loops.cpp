@@ -132,8 +132,8 @@ PieceLoops extract_imprint_loops(const std::vector<std::vector<Vec3>>& polygons,
   for (const auto& e : once) { ends.push_back(e.first); ends.push_back(e.second); }
   std::sort(ends.begin(), ends.end());
   ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-  // The endpoints in a uniform grid of about the mean edge length (a sort along one
-  // coordinate made this quadratic on a cylinder, whose points share every x range).
+  // The endpoints in a uniform grid of about the mean edge length (a sort along x scans
+  // every point of a bore parallel to the axis).
   double mean_len = 0;
   for (const auto& e : once) mean_len += distance(w.points[e.first], w.points[e.second]);
   const double gcell = std::max(w.cell, once.empty() ? w.cell : mean_len / static_cast<double>(once.size()));

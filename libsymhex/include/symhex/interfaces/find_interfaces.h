@@ -14,7 +14,10 @@
 ///    converted to Nef_polyhedron_3 on the exact kernel; the 2D part of A ∩ B (facets with no
 ///    volume on either side) is the contact, replicated n times.
 /// Imprints are the boundaries of the contact in the master sector, kept as 3D polylines on
-/// both sides; triangles are split only for write_imprinted_vtp.
+/// both sides (and as (r, z) chains); triangles are split only for write_imprinted_vtp.
+/// Contact patches narrower than the contact tolerance (area below tolerance × extent: two
+/// faces meeting along an edge through different facets) are no interface (a note says so).
+/// Output order never depends on addresses: two runs give identical results.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -39,10 +42,12 @@ struct InterfaceOptions {
   ToleranceOptions tolerance;  ///< contact tolerance = Tolerance::contact_abs() (contact_rel · L)
   InterfaceMethod method = InterfaceMethod::kNef;
   /// Smallest normal tolerance of the tolerant test (radians); the tolerance of a triangle
-  /// pair is max(this, Δθ_A/2 + Δθ_B/2), Δθ the triangles' angular spans about the axis
-  /// (= π/k_A + π/k_B for facet counts k).
+  /// pair is max(this, φ_A/2 + φ_B/2), φ the larger of a triangle's angular span about the axis
+  /// and its largest dihedral angle to a smooth edge neighbour (= π/k_A + π/k_B for facet
+  /// counts k, also for cylinders off the axis).
   double min_normal_tolerance_rad = 2e-3;
-  /// Largest normal tolerance of the tolerant test (radians).
+  /// Largest normal tolerance of the tolerant test (radians); also the largest dihedral angle
+  /// of an edge still taken as smooth.
   double max_normal_tolerance_rad = 0.35;
   /// The Nef path is skipped (the predicate result kept, `method` says so) for a zone whose
   /// clipped solids hold more facets than this in total (Nef costs ~100 µs and ~7 KB/facet).
@@ -120,7 +125,8 @@ struct InterfaceResult {
 /// @param classification the classify stage's result (faces, groups, orders, axis)
 /// @param arrangement the meridian arrangement built from it (footprints, axisymmetric contacts)
 /// @throws GeometryError naming both components, a witness point and the depth when two
-///         components interpenetrate deeper than the contact tolerance.
+///         components interpenetrate deeper than the contact tolerance plus both facets'
+///         chord sagittas (checked on every pair whose boxes meet, not only in contact zones).
 InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& classification,
                                 const MeridianArrangement& arrangement, const InterfaceOptions& options = {});
 
