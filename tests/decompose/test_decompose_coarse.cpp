@@ -206,17 +206,18 @@ TEST_CASE("coarse intent, engine5: a band in the slotted disc; the casing group 
   CHECK(total_volume(e) == Approx(total_volume(r.fine)).epsilon(1e-9));
 }
 
-// The stacked band beside the C10 column (both discs, outside r = 65) is planned, but each
-// disc's revolve material is one cell, and its parts between and inside the columns stay in
-// the fine group: the band is dropped with the reason.
-TEST_CASE("coarse intent, C10/C4 discs: the revolve cells stay fine, with a warning saying why", "[decompose][coarse]") {
+// The C10 and C4 columns of the discs overlap once widened and merge into one C2 column
+// (gcd): M_fine is then the size-based count and no band is needed, as for the flange.
+TEST_CASE("coarse intent, C10/C4 discs: the merged C2 column needs no band", "[decompose][coarse]") {
   const Run r = decompose_both(test::bundled_example("discs_c10_c4.obj").string());
   const Emr& e = r.coarse;
   check_bands(e);
+  REQUIRE(e.columns.size() == 1);
+  CHECK(e.columns[0].order == 2);
   CHECK(e.transitions.empty());
-  CHECK(has_warning(e, "joined to the column's group elsewhere"));
   CHECK(e.groups.size() == r.fine.groups.size());
   CHECK(e.groups.at(0).divisions == r.fine.groups.at(0).divisions);
+  CHECK(total_volume(e) == Approx(total_volume(r.fine)).epsilon(1e-9));
 }
 
 TEST_CASE("coarse intent, flange: M_fine equal to the size-based count needs no band", "[decompose][coarse]") {
