@@ -105,28 +105,35 @@ TEST_CASE("symhex interfaces lists the axisymmetric contacts of the five-compone
   for (const auto& w : rep["warnings"]) CHECK(w.get<std::string>().find("not computed") == std::string::npos);
 }
 
-// Known failure (end of session 2): the 3D interface stage now finds the nut presse_13 lying
-// 2.6 inside its screw presse_15 (overlapping thread volumes in the model) and stops with that
-// error, so the axisymmetric contacts are not reported. Whether such a model is refused or its
-// overlap reported as a warning is open (issue 7).
-TEST_CASE("presse_asm: the axisymmetric contacts of the central stack", "[meridian][cli][slow][!mayfail]") {
+// The STEP file models no thread: the screw presse_13 (a cylinder of radius 12) runs through
+// the nut presse_15's bore (radius 9.646875) over the nut's height, a real 2.35 overlap (see
+// docs/interfaces.md). With the nut the assembly is refused, naming both; without it the
+// axisymmetric contacts of the central stack are reported.
+TEST_CASE("presse_asm: the nut overlapping its screw is refused, and without it the contacts of the central stack are found", "[meridian][cli][slow]") {
   // Independent reference: PROVENANCE.txt lists the coincident-face contacts found by a
   // separate 3D analysis at 5e-4 x diagonal: 1-10, 6-7, 6-8, 7-8, 8-9, 9-14, 10-11, 11-12,
   // 13-14, 13-15, 13-16, 14-15. Part 08 has non-manifold edges and is left out (its error is
   // asserted below). Those among the rest whose two faces are both faces of revolution, at
-  // least one of them full, must be found in the meridian; 13-14 and 13-15 are contacts of
-  // partial faces (a 3D question).
-  std::vector<std::string> args{"interfaces"};
-  for (int i = 1; i <= 16; ++i) {
-    if (i == 8) continue;
-    char name[64];
-    std::snprintf(name, sizeof name, "presse_asm/presse_%02d.stl", i);
-    args.push_back(shared_data(name).string());
-  }
+  // least one of them full, must be found; 13-14 is a contact of partial faces.
+  auto presse_args = [](bool with_nut, const std::filesystem::path& out) {
+    std::vector<std::string> args{"interfaces"};
+    for (int i = 1; i <= 16; ++i) {
+      if (i == 8 || (i == 15 && !with_nut)) continue;
+      char name[64];
+      std::snprintf(name, sizeof name, "presse_asm/presse_%02d.stl", i);
+      args.push_back(shared_data(name).string());
+    }
+    for (const char* a : {"--axis", "0,0,0,0,1,0", "--quiet", "--out"}) args.push_back(a);
+    args.push_back(out.string());
+    return args;
+  };
+  const auto refused_out = fresh_dir("presse_nut");
+  const auto refused = run_symhex(presse_args(true, refused_out));
+  CHECK(refused.exit_code == 1);
+  CHECK_THAT(refused.err, Catch::Contains("presse_13") && Catch::Contains("presse_15"));
+  CHECK_FALSE(std::filesystem::exists(refused_out / "report.json"));
   const auto out = fresh_dir("presse");
-  for (const char* a : {"--axis", "0,0,0,0,1,0", "--quiet", "--out"}) args.push_back(a);
-  args.push_back(out.string());
-  const auto r = run_symhex(args);
+  const auto r = run_symhex(presse_args(false, out));
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const Json rep = Json::parse(read_text(out / "report.json"));
@@ -137,7 +144,7 @@ TEST_CASE("presse_asm: the axisymmetric contacts of the central stack", "[meridi
     found.insert({a, b});
     CHECK(i["area"].get<double>() > 0);
   }
-  for (auto [a, b] : std::vector<std::pair<int, int>>{{1, 10}, {6, 7}, {9, 14}, {10, 11}, {11, 12}, {13, 16}, {14, 15}}) {
+  for (auto [a, b] : std::vector<std::pair<int, int>>{{1, 10}, {6, 7}, {9, 14}, {10, 11}, {11, 12}, {13, 16}}) {
     char na[32], nb[32];
     std::snprintf(na, sizeof na, "presse_%02d", a);
     std::snprintf(nb, sizeof nb, "presse_%02d", b);
