@@ -33,7 +33,10 @@ foreach(dir ${SYMHEX_TEST_DIRS})
   add_executable(test_${stage} ${stage_sources})
   target_link_libraries(test_${stage} PRIVATE symhex_catch_main symhex_test_support CGAL::CGAL Eigen3::Eigen
                         nlohmann_json::nlohmann_json TBB::tbb)
+  # -w NoTests: a ctest entry whose name no longer selects its Catch test fails (a test name
+  # with a ";" used to be cut by CMake and run nothing).
   catch_discover_tests(test_${stage} TEST_PREFIX "${stage}: " WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       EXTRA_ARGS -w NoTests
                        PROPERTIES LABELS ${stage})
 endforeach()
 

@@ -87,7 +87,7 @@ TEST_CASE("symhex baseline on the bundled stack at the default size", "[baseline
   check_report_against_vtu(out, 3);
 }
 
-TEST_CASE("symhex baseline --size: smaller H, more tets; bad values exit 2", "[baseline][cli]") {
+TEST_CASE("symhex baseline --size: smaller H, more tets, bad values exit 2", "[baseline][cli]") {
   const auto dir = fresh_dir("baseline_size");
   // The crossed-box file's first box alone, as a small quick model.
   const auto box = dir / "box.obj";

@@ -165,7 +165,7 @@ TEST_CASE("symhex check --against: a non-conformal interface is caught, a confor
   }
 }
 
-TEST_CASE("symhex check: unreadable files exit 1 and write nothing; bad usage exits 2", "[check][cli]") {
+TEST_CASE("symhex check: unreadable files exit 1 and write nothing, bad usage exits 2", "[check][cli]") {
   const fs::path dir = symhex::test::fresh_dir("cmd_check_errors");
   std::ofstream(dir / "broken.vtu") << "<VTKFile type=\"PolyData\">\n";
   auto r = symhex::test::run_symhex({"check", (dir / "broken.vtu").string(), "--out", (dir / "out").string()});

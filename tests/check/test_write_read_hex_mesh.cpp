@@ -198,7 +198,7 @@ TEST_CASE("read_hex_mesh: our .vtu and .msh round-trip exactly", "[check][io]") 
   }
 }
 
-TEST_CASE("read_hex_mesh: files written by meshio (ascii, base64, zlib VTU; ascii and binary MSH)", "[check][io]") {
+TEST_CASE("read_hex_mesh: files written by meshio (ascii, base64, zlib VTU, ascii and binary MSH)", "[check][io]") {
   const HexMesh m = writer_fixture();
   const fs::path dir = symhex::test::fresh_dir("meshio_written");
   write_vtu((dir / "ours.vtu").string(), m);

@@ -293,7 +293,7 @@ TEST_CASE("bundled C10/C4 discs: the holes' columns merge into one C2 column thr
 }
 
 
-TEST_CASE("engine5: radial ports, slotted disc, flange ring; the volume fractions", "[decompose]") {
+TEST_CASE("engine5: radial ports, slotted disc, flange ring, the volume fractions", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("engine5.obj").string());
   validate(r);
   int radial = 0, axial = 0;

@@ -187,7 +187,7 @@ TEST_CASE("coarse intent, hub_casing: bands beside the C10 pads in the hub and t
   CHECK(e.volume_fractions.cyclic == Approx(r.fine.volume_fractions.cyclic).epsilon(1e-6));
 }
 
-TEST_CASE("coarse intent, engine5: a band in the slotted disc; the casing group stays fine, saying why", "[decompose][coarse]") {
+TEST_CASE("coarse intent, engine5: a band in the slotted disc, the casing group stays fine, saying why", "[decompose][coarse]") {
   const Run r = decompose_both(test::bundled_example("engine5.obj").string());
   const Emr& e = r.coarse;
   INFO([&] { std::string s; for (const auto& w : e.warnings) s += w + "\n"; return s; }());

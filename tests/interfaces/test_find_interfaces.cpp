@@ -96,7 +96,7 @@ TEST_CASE("axisymmetric-cyclic, tolerant: lug tips (180 divisions) on a 144-face
   CHECK(i.loops_per_sector == 1);
 }
 
-TEST_CASE("parts that do not touch have no interface; interpenetration is an error naming both", "[interfaces]") {
+TEST_CASE("parts that do not touch have no interface, interpenetration is an error naming both", "[interfaces]") {
   SECTION("a gap of 1 (tolerance ~0.14)") {
     const Run r = run(lugs_and_casing(6, 10, 49, 180));
     CHECK(of_method(r.result, true).empty());

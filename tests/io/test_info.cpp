@@ -128,7 +128,7 @@ TEST_CASE("info: multi-part assemblies, one component per STL, and their OBJ fil
   }
 }
 
-TEST_CASE("info: pump_nut has 4 locally flipped edges; --repair re-orients them", "[io][info]") {
+TEST_CASE("info: pump_nut has 4 locally flipped edges, --repair re-orients them", "[io][info]") {
   const std::string file = shared_data("pump_nut/pump_nut.stl").string();
   const fs::path out = fresh_dir("pump_nut");
   const RunResult r = run_symhex({"info", file, "--out", out.string()});

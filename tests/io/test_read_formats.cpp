@@ -50,7 +50,7 @@ TEST_CASE("OBJ quads are fan-triangulated, one component named after the file st
   CHECK(cs[0].triangle_lines.back() == 14);
 }
 
-TEST_CASE("OBJ groups are components; vertices are global, v/vt/vn and negative indices", "[io]") {
+TEST_CASE("OBJ groups are components, vertices are global, v/vt/vn and negative indices", "[io]") {
   const std::string text =
       "mtllib x.mtl\n"
       "o first\n"
@@ -129,7 +129,7 @@ TEST_CASE("ASCII STL: several solids are several components, welded, named from 
   CHECK(one[0].name == "part");
 }
 
-TEST_CASE("binary STL, also with a header starting with 'solid'; count mismatch is an error", "[io]") {
+TEST_CASE("binary STL, also with a header starting with 'solid', count mismatch is an error", "[io]") {
   for (const std::string header : {"binary", "solid but binary (SolidWorks writes this)"}) {
     auto cs = read_stl(binary_stl(header, tet_soup()), "tet.stl", "tet");
     REQUIRE(cs.size() == 1);
@@ -159,7 +159,7 @@ TEST_CASE("read_assembly: one component per file, duplicate names disambiguated"
                     d + "does_not_exist.stl: cannot open: No such file or directory");
 }
 
-TEST_CASE("validate_assembly names component and element; repair fixes orientation", "[io]") {
+TEST_CASE("validate_assembly names component and element, repair fixes orientation", "[io]") {
   const std::string d = std::string(SYMHEX_SOURCE_DIR) + "/tests/data/bad/";
   Assembly a = read_assembly({d + "inconsistent.off"});
   CHECK_THROWS_WITH(validate_assembly(a), d + "inconsistent.off:8: component 'inconsistent': inconsistent "
@@ -210,7 +210,7 @@ TEST_CASE("validate_assembly finds exactly collinear triangles and repair remove
   CHECK(a.components[0].mesh.volume() == Approx(1.0));
 }
 
-TEST_CASE("validate_assembly: two nested shells (a cavity) are valid; repair orients both", "[io]") {
+TEST_CASE("validate_assembly: two nested shells (a cavity) are valid, repair orients both", "[io]") {
   // Outer cube [0,3]^3 outward, inner cube [1,2]^3 inward (a hollow box).
   auto cube = [](double lo, double hi, bool outward) {
     std::string s;

@@ -78,7 +78,7 @@ TEST_CASE("a sloped contact and an exact match are found", "[meridian]") {
   CHECK(m.interfaces[0].area == Approx(M_PI * (20 + 10) * slant).epsilon(5e-3));
 }
 
-TEST_CASE("components that do not touch have no interface; interpenetration is an error", "[meridian]") {
+TEST_CASE("components that do not touch have no interface, interpenetration is an error", "[meridian]") {
   Assembly apart;
   apart.components.push_back(comp("a", {{5, 0}, {10, 0}, {10, 10}, {5, 10}}, 90));
   apart.components.push_back(comp("b", {{12, 0}, {20, 0}, {20, 10}, {12, 10}}, 90));
