@@ -1,5 +1,6 @@
 // Volume accounting of the EMR cells from the input tessellation (see decompose_detail.h).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "decompose/decompose_detail.h"
@@ -106,11 +107,6 @@ void measure_cell_volumes(const Assembly& assembly, Emr& emr, const std::vector<
     shapes[R.component].push_back(std::move(s));
   }
   for (auto& c : emr.cells) c.volume = 0;
-  // Facet edges are sampled at half this spacing (regions smaller than it may be missed).
-  double d_min = 1e300;
-  for (const auto& S : shapes)
-    for (const auto& s : S) d_min = std::min(d_min, std::min(s.rmax - s.rmin, s.zmax - s.zmin));
-  d_min = std::max(d_min, 1e-3 * assembly.bbox().diagonal());
   const double d_leaf = 1e-4 * assembly.bbox().diagonal();  // straddling pieces smaller than this go by centroid
   auto locate = [&](std::size_t comp, const Vec2& p) -> std::int32_t {
     const auto& S = shapes[comp];
@@ -126,7 +122,57 @@ void measure_cell_volumes(const Assembly& assembly, Emr& emr, const std::vector<
         }
     return cell;
   };
-  // Surface flux.
+  // Cut fluxes through unlabelled edges between two cells (r = const pieces; z = const pieces
+  // carry none, sloped pieces are integrated the same way with their normal's e_r part).
+  std::vector<std::vector<std::pair<std::int32_t, bool>>> users(g.edges.size());  // region, reversed
+  for (std::size_t r = 0; r < g.regions.size(); ++r)
+    for (const auto& L : g.regions[r].loops)
+      for (const auto& u : L) users[u.edge].push_back({static_cast<std::int32_t>(r), u.reversed});
+  // Edges between two regions of one component in different cells: the only lines a facet
+  // must be split at (every facet lies on the material boundary, so that one cannot be
+  // used to tell straddling facets).
+  std::vector<std::vector<std::array<Vec2, 2>>> cuts_of(nc);
+  const double cut_reach = 1e-2 * assembly.bbox().diagonal();  // far more than any facet's chord sagitta
+  for (std::size_t e = 0; e < g.edges.size(); ++e) {
+    if (users[e].size() != 2) continue;
+    const CellRegion& R0 = g.regions[users[e][0].first];
+    const CellRegion& R1 = g.regions[users[e][1].first];
+    if (R0.component < 0 || R0.component != R1.component || R0.cell == R1.cell || R0.cell < 0 || R1.cell < 0) continue;
+    const auto pts = edge_use_points(g, {static_cast<std::int32_t>(e), false});
+    // Each piece lengthened at both ends: a cut ends on the material boundary, and pieces of
+    // the facets there lie in the void beside it (inside the chord) yet straddle its line.
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Vec2 d = pts[i + 1] - pts[i];
+      const double len = norm(d);
+      if (!(len > 0)) continue;
+      const Vec2 u = d * (cut_reach / len);
+      cuts_of[R0.component].push_back({pts[i] - u, pts[i + 1] + u});
+    }
+  }
+  const double box_pad = 1e-9 * assembly.bbox().diagonal();
+  auto box_meets_cut = [&](std::size_t comp, double r0, double r1, double z0, double z1) {
+    r0 -= box_pad; r1 += box_pad; z0 -= box_pad; z1 += box_pad;
+    for (const auto& sg : cuts_of[comp]) {
+      // Liang-Barsky: does the segment meet the box?
+      const Vec2 a = sg[0], d = sg[1] - sg[0];
+      double t0 = 0, t1 = 1;
+      bool ok = true;
+      auto clip = [&](double pp, double q) {
+        if (pp == 0) { if (q < 0) ok = false; return; }
+        const double t = q / pp;
+        if (pp < 0) { if (t > t1) ok = false; else if (t > t0) t0 = t; }
+        else { if (t < t0) ok = false; else if (t < t1) t1 = t; }
+      };
+      clip(-d.x, a.x - r0);
+      if (ok) clip(d.x, r1 - a.x);
+      if (ok) clip(-d.y, a.y - z0);
+      if (ok) clip(d.y, z1 - a.y);
+      if (ok) return true;
+    }
+    return false;
+  };
+  // Surface flux: each facet (split where its (r, z) image's box meets a cut) to the cell
+  // holding its centroid.
   for (std::size_t ci = 0; ci < nc; ++ci) {
     const std::size_t comp = master_of[ci];
     if (shapes[comp].empty()) continue;
@@ -139,8 +185,7 @@ void measure_cell_volumes(const Assembly& assembly, Emr& emr, const std::vector<
       }
       const Vec3 nA = cross(p[1] - p[0], p[2] - p[0]) * 0.5;  // area-weighted normal
       if (nA.x == 0 && nA.y == 0) continue;                   // no flux (a z-plane facet)
-      auto rz = [](const Vec3& q) { return Vec2{std::hypot(q.x, q.y), q.z}; };
-      // flux of a sub-triangle with corners a, b, c (same plane): area fraction × F(centroid)·nA
+      auto rz = [](const Vec3& q) { return Vec2{std::sqrt(q.x * q.x + q.y * q.y), q.z}; };
       struct Tri { Vec3 a, b, c; int depth; };
       std::vector<Tri> stack{{p[0], p[1], p[2], 0}};
       const double A2 = norm(nA);
@@ -148,26 +193,27 @@ void measure_cell_volumes(const Assembly& assembly, Emr& emr, const std::vector<
         Tri t = stack.back();
         stack.pop_back();
         const Vec3 ctr = (t.a + t.b + t.c) / 3.0;
-        // Corners pulled slightly towards the centroid: a facet lying on a region boundary is
-        // not taken as straddling it.
-        auto in = [&](const Vec3& q) { return q + (ctr - q) * 1e-3; };
-        const std::int32_t ca = locate(comp, rz(in(t.a))), cb = locate(comp, rz(in(t.b))), cc = locate(comp, rz(in(t.c)));
-        const std::int32_t cm = locate(comp, rz(ctr));
         const Vec2 ra = rz(t.a), rb = rz(t.b), rc = rz(t.c);
         const double diameter = std::max({norm(ra - rb), norm(rb - rc), norm(rc - ra)});
-        bool same = ca == cb && cb == cc && cc == cm;
-        if (same) {  // a large facet can span a whole region: sample its edges
-          const Vec3* corner[3] = {&t.a, &t.b, &t.c};
-          for (int k = 0; k < 3 && same; ++k) {
-            const Vec3 &p0 = *corner[k], &p1 = *corner[(k + 1) % 3];
-            const int m = std::clamp(static_cast<int>(std::ceil(norm(rz(p1) - rz(p0)) / (0.5 * d_min))), 1, 64);
-            for (int q = 1; q < m && same; ++q) same = locate(comp, rz(in(p0 + (p1 - p0) * (double(q) / m)))) == cm;
-          }
+        bool split = t.depth < 9 && diameter > d_leaf;
+        if (split) {
+          // The (r, z) image's box: z from the corners, r from the xy projection (its largest
+          // r at a corner, its smallest the projection's distance to the axis).
+          const Vec2 qa{t.a.x, t.a.y}, qb{t.b.x, t.b.y}, qc{t.c.x, t.c.y};
+          const double s1 = cross(qb - qa, qa * -1.0), s2 = cross(qc - qb, qb * -1.0), s3 = cross(qa - qc, qc * -1.0);
+          const bool axis_inside = (s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0);
+          const Vec2 o{0, 0};
+          const double r0 = axis_inside ? 0.0
+                                        : std::min({point_segment_distance(o, qa, qb), point_segment_distance(o, qb, qc),
+                                                    point_segment_distance(o, qc, qa)});
+          const double r1 = std::max({ra.x, rb.x, rc.x});
+          const double z0 = std::min({ra.y, rb.y, rc.y}), z1 = std::max({ra.y, rb.y, rc.y});
+          split = box_meets_cut(comp, r0, r1, z0, z1);
         }
-        if (same || t.depth >= 9 || diameter <= d_leaf) {
+        if (!split) {
           const double frac = norm(cross(t.b - t.a, t.c - t.a)) * 0.5 / A2;
           const double flux = frac * 0.5 * (ctr.x * nA.x + ctr.y * nA.y);
-          const std::int32_t cell = cm;
+          const std::int32_t cell = locate(comp, rz(ctr));
           if (cell >= 0) emr.cells[cell].volume += flux;
           continue;
         }
@@ -179,12 +225,6 @@ void measure_cell_volumes(const Assembly& assembly, Emr& emr, const std::vector<
       }
     }
   }
-  // Cut fluxes through unlabelled edges between two cells (r = const pieces; z = const pieces
-  // carry none, sloped pieces are integrated the same way with their normal's e_r part).
-  std::vector<std::vector<std::pair<std::int32_t, bool>>> users(g.edges.size());  // region, reversed
-  for (std::size_t r = 0; r < g.regions.size(); ++r)
-    for (const auto& L : g.regions[r].loops)
-      for (const auto& u : L) users[u.edge].push_back({static_cast<std::int32_t>(r), u.reversed});
   static const double gx[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
   static const double gw[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
   const double delta = 1e-8 * assembly.bbox().diagonal();  // tangent features cost O(sqrt(delta))
