@@ -188,6 +188,29 @@ struct EmrCell {
   std::string note;                    ///< residual: why it is not swept
 };
 
+/// An interface's imprint (its boundary curves, issue 7 item 3) attached to one cell holding
+/// it (attach_imprints.h). Model units, radians.
+struct CellImprint {
+  std::int32_t interface = -1;        ///< index into InterfaceResult::interfaces (report.json `interfaces`)
+  std::int32_t cell = -1;             ///< the cell whose (r, z) regions hold the curves
+  std::int32_t component = -1;        ///< the cell's component (one side of the interface)
+  std::int32_t other_component = -1;  ///< the other side
+  std::int32_t column = -1;           ///< sector cells: the cell's column
+  std::int32_t order = 0;             ///< the interface's order: the curves repeat every 2π/order (0: axisymmetric)
+  std::string cls;                    ///< the interface's class (paper §4.1)
+  /// The curves touching the cell, 3D (sector cells: rotated into the column's master sector
+  /// θ ∈ [theta0, theta0 + 2π/order]; revolve cells: the interface's master sector) and (r, z).
+  /// Closed curves do not repeat their first point.
+  std::vector<std::vector<Vec3>> points;
+  std::vector<std::vector<Vec2>> rz;
+  std::vector<bool> closed;
+  std::vector<double> rotations_rad;  ///< per curve: the rotation applied to the interface's curve
+  double theta_lo_rad = 0, theta_hi_rad = 0;  ///< θ-range of the points (sector cells: from the column's theta0)
+  bool in_sector = true;              ///< sector cells: every curve fits in the column's master sector
+  bool on_sector_cut = false;         ///< a curve runs along the interface's own θ0 cut (no angular gap)
+  double max_boundary_distance_abs = 0;  ///< largest distance of a held point to the cell's region boundary
+};
+
 /// Volume shares of the assembly by cell class (they add up to 1).
 struct VolumeFractions {
   double axisymmetric = 0;  ///< revolve and core cells
@@ -219,6 +242,9 @@ struct Emr {
   std::vector<Congruent> congruent;
   VolumeFractions volume_fractions;
   std::vector<std::string> warnings;   ///< residual cells, lcm blow-ups, skipped features
+  /// Interface imprints attached to the cells of both sides (attach_imprints; empty when it was
+  /// not run).
+  std::vector<CellImprint> imprints;
 };
 
 }  // namespace symhex
