@@ -239,6 +239,34 @@ std::string emr_json(const Emr& emr, const std::vector<std::string>& names) {
   for (const auto& c : emr.congruent)
     congr.push_back({{"master", c.master}, {"members", c.members}, {"rotations", c.rotations_rad}});
   j["congruent"] = congr;
+  // Interface imprints attached to cells (attach_imprints; docs/emr.md "Imprints").
+  Json imprints = Json::array();
+  for (const CellImprint& ci : emr.imprints) {
+    Json curves = Json::array();
+    for (std::size_t k = 0; k < ci.points.size(); ++k) {
+      Json pts = Json::array(), rz = Json::array();
+      for (const Vec3& p : ci.points[k]) pts.push_back({p.x, p.y, p.z});
+      if (k < ci.rz.size())
+        for (const Vec2& p : ci.rz[k]) rz.push_back({p.x, p.y});
+      curves.push_back({{"points", pts},
+                        {"rz", rz},
+                        {"closed", k < ci.closed.size() && ci.closed[k]},
+                        {"rotation", k < ci.rotations_rad.size() ? ci.rotations_rad[k] : 0.0}});
+    }
+    imprints.push_back({{"interface", ci.interface},
+                        {"cell", ci.cell},
+                        {"component", ci.component},
+                        {"other_component", ci.other_component},
+                        {"column", ci.column},
+                        {"order", ci.order},
+                        {"class", ci.cls},
+                        {"theta_range", {ci.theta_lo_rad, ci.theta_hi_rad}},
+                        {"in_sector", ci.in_sector},
+                        {"on_sector_cut", ci.on_sector_cut},
+                        {"max_boundary_distance", ci.max_boundary_distance_abs},
+                        {"curves", curves}});
+  }
+  j["imprints"] = imprints;
   j["warnings"] = emr.warnings;
   return j.dump(1);
 }
