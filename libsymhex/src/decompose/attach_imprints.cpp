@@ -152,7 +152,15 @@ std::vector<std::string> attach_imprints(Emr& emr, const InterfaceResult& interf
           std::vector<Vec3> pts;
           pts.reserve(curve.points.size());
           for (const Vec3& p : curve.points) pts.push_back(member_rotation != 0 ? frame.rotate(p, member_rotation) : p);
-          double rotation = 0;
+          // Output pieces: the whole curve rotated by one multiple of the interface's period,
+          // or (a curve that fits no single rotation: cut by the column's θ0) the curve split
+          // where it crosses the column's sector cuts, each piece rotated into the sector.
+          struct Piece {
+            std::vector<Vec3> pts;
+            bool closed = false;
+            double rotation = 0;
+          };
+          std::vector<Piece> out_pieces;
           bool fits = true;
           if (column && column->order > 1 && !pts.empty()) {
             const double sector = 2 * M_PI / column->order;
@@ -166,6 +174,7 @@ std::vector<std::string> attach_imprints(Emr& emr, const InterfaceResult& interf
               hi = std::max(hi, d);
               if (c.r > tol) slack = std::max(slack, tol / c.r);
             }
+            double rotation = 0;
             if (meridian) {
               rotation = column->theta0_rad + 0.5 * sector - t_first;  // mid-sector
             } else {
@@ -183,25 +192,81 @@ std::vector<std::string> attach_imprints(Emr& emr, const InterfaceResult& interf
                 }
               }
             }
-          }
-          if (rotation != 0)
-            for (Vec3& p : pts) p = frame.rotate(p, rotation);
-          for (const Vec3& p : pts) {
-            const Cylindrical c = frame.to_cylindrical(p);
-            if (c.r <= tol) continue;
-            double t = c.theta;
-            if (column) {
-              t = std::fmod(t - column->theta0_rad, 2 * M_PI);
-              if (t < -1e-12) t += 2 * M_PI;
-              t += column->theta0_rad;
+            if (fits) {
+              out_pieces.push_back({pts, curve.closed, rotation});
+            } else {
+              // Split at the cuts θ0 + mS (S = 2π/n of the column); piece m is rotated by −mS,
+              // which is a symmetry of the interface when its order is a multiple of n.
+              fits = in.order % column->order == 0;
+              std::vector<Vec3> walk = pts;
+              if (curve.closed) walk.push_back(pts[0]);
+              std::vector<double> u(walk.size());
+              {
+                double u0 = std::fmod(frame.to_cylindrical(walk[0]).theta - column->theta0_rad, 2 * M_PI);
+                if (u0 < 0) u0 += 2 * M_PI;
+                u[0] = u0;
+                for (std::size_t q = 1; q < walk.size(); ++q)
+                  u[q] = u[q - 1] + wrap_pi(frame.to_cylindrical(walk[q]).theta - frame.to_cylindrical(walk[q - 1]).theta);
+              }
+              auto cell_of = [&](double x) { return static_cast<long>(std::floor(x / sector)); };
+              const Vec3 o = emr.axis.point;
+              std::vector<std::pair<long, std::vector<Vec3>>> runs;
+              runs.push_back({cell_of(u[0]), {walk[0]}});
+              for (std::size_t q = 1; q < walk.size(); ++q) {
+                long m0 = cell_of(u[q - 1]);
+                const long m1 = cell_of(u[q]);
+                while (m0 != m1) {
+                  // The cut between sector m0 and the next one towards m1.
+                  const long cut = m1 > m0 ? m0 + 1 : m0;
+                  const double th = column->theta0_rad + cut * sector;
+                  const Vec3 n = frame.e_y() * std::cos(th) - frame.e_x() * std::sin(th);
+                  const double s0 = dot(walk[q - 1] - o, n), s1 = dot(walk[q] - o, n);
+                  const double t = s0 != s1 ? std::clamp(s0 / (s0 - s1), 0.0, 1.0) : 0.5;
+                  const Vec3 x = walk[q - 1] + (walk[q] - walk[q - 1]) * t;
+                  runs.back().second.push_back(x);
+                  m0 = m1 > m0 ? m0 + 1 : m0 - 1;
+                  runs.push_back({m0, {x}});
+                }
+                runs.back().second.push_back(walk[q]);
+              }
+              // A closed curve: its last run continues into its first.
+              if (curve.closed && runs.size() > 1 && runs.back().first == runs.front().first) {
+                auto& last = runs.back().second;
+                last.insert(last.end(), runs.front().second.begin() + 1, runs.front().second.end());
+                runs.front() = std::move(runs.back());
+                runs.pop_back();
+              }
+              for (auto& [m, run] : runs)
+                if (run.size() >= 2) out_pieces.push_back({std::move(run), false, -static_cast<double>(m) * sector});
             }
-            theta_lo = std::min(theta_lo, t);
-            theta_hi = std::max(theta_hi, t);
+          } else {
+            out_pieces.push_back({pts, curve.closed, 0.0});
           }
-          ci.points.push_back(std::move(pts));
-          ci.rz.push_back(curve.rz);
-          ci.closed.push_back(curve.closed);
-          ci.rotations_rad.push_back(rotation + member_rotation);
+          for (Piece& piece : out_pieces) {
+            if (piece.rotation != 0)
+              for (Vec3& p : piece.pts) p = frame.rotate(p, piece.rotation);
+            std::vector<Vec2> rz;
+            rz.reserve(piece.pts.size());
+            for (const Vec3& p : piece.pts) {
+              const Cylindrical c = frame.to_cylindrical(p);
+              rz.push_back({c.r, c.z});
+              if (c.r <= tol) continue;
+              double t = c.theta;
+              if (column) {
+                t = std::fmod(t - column->theta0_rad, 2 * M_PI);
+                if (t < 0) t += 2 * M_PI;
+                // A point on the θ0 cut seen from below belongs to the sector's start.
+                if (column->order > 1 && t > 2 * M_PI - tol / c.r) t -= 2 * M_PI;
+                t += column->theta0_rad;
+              }
+              theta_lo = std::min(theta_lo, t);
+              theta_hi = std::max(theta_hi, t);
+            }
+            ci.points.push_back(std::move(piece.pts));
+            ci.rz.push_back(out_pieces.size() == 1 ? curve.rz : rz);
+            ci.closed.push_back(piece.closed);
+            ci.rotations_rad.push_back(piece.rotation + member_rotation);
+          }
           ci.on_sector_cut = ci.on_sector_cut || curve.on_sector_cut;
           ci.in_sector = ci.in_sector && fits;
           ci.max_boundary_distance_abs = std::max(ci.max_boundary_distance_abs, off);
