@@ -5,7 +5,9 @@
 // extra_mb = VmHWM at the end − VmRSS at the start: the method's own memory (peak_mb, the
 // child's ru_maxrss, includes the pages inherited from the parent).
 //
-// CSV on stdout: case,triangles,contact_triangles,method,seconds,peak_mb,baseline_mb,extra_mb,area,note
+// CSV on stdout: case,triangles,contact_triangles,method,seconds,cpu_seconds,peak_mb,baseline_mb,extra_mb,area,note
+// (cpu_seconds: the child's user + system time over the method, getrusage: less sensitive to
+// the load of a shared machine than the wall-clock seconds)
 // Usage: bench_interfaces [--quick]   (--quick: the 1e4 case and engine5 only)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -56,11 +58,18 @@ long status_kb(const char* key) {
   return kb;
 }
 
+double cpu_now() {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 struct Measured {
   double seconds = -1, value = 0;
   long peak_kb = 0;
   bool ok = false;
   double extra_kb = -1;
+  double cpu_seconds = -1;
 };
 
 // Runs fn in a child; fn returns {seconds, value}.
@@ -70,14 +79,16 @@ Measured in_child(const std::function<std::pair<double, double>()>& fn) {
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);
-    double out[3] = {-1, 0, -1};
+    double out[4] = {-1, 0, -1, -1};
     if (FILE* c = std::fopen("/proc/self/clear_refs", "w")) {  // reset VmHWM to the current RSS
       std::fputs("5", c);
       std::fclose(c);
     }
     const long rss0 = status_kb("VmRSS:");
     try {
+      const double cpu0 = cpu_now();
       const auto r = fn();
+      out[3] = cpu_now() - cpu0;
       out[0] = r.first;
       out[1] = r.second;
       out[2] = static_cast<double>(status_kb("VmHWM:") - rss0);
@@ -88,7 +99,7 @@ Measured in_child(const std::function<std::pair<double, double>()>& fn) {
     _exit(0);
   }
   close(fds[1]);
-  double in[3] = {-1, 0, -1};
+  double in[4] = {-1, 0, -1, -1};
   Measured m;
   m.ok = read(fds[0], in, sizeof in) == sizeof in && in[0] >= 0;
   close(fds[0]);
@@ -98,6 +109,7 @@ Measured in_child(const std::function<std::pair<double, double>()>& fn) {
   m.seconds = in[0];
   m.value = in[1];
   m.extra_kb = in[2];
+  m.cpu_seconds = in[3];
   m.peak_kb = ru.ru_maxrss;
   return m;
 }
@@ -146,12 +158,12 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
     if (i.method != "meridian") area3d += i.area;
   const std::size_t tris = a.triangle_count();
   auto row = [&](const char* method, const Measured& r, const std::string& note) {
-    std::printf("%s,%zu,%lld,%s,%.4f,%.1f,%.1f,%.1f,%.8g,%s\n", name.c_str(), tris, contact, method, r.seconds,
+    std::printf("%s,%zu,%lld,%s,%.4f,%.4f,%.1f,%.1f,%.1f,%.8g,%s\n", name.c_str(), tris, contact, method, r.seconds, r.cpu_seconds,
                 r.peak_kb / 1024.0, base / 1024.0, r.extra_kb / 1024.0, r.value, note.c_str());
     std::fflush(stdout);
   };
-  row("classify", {t_classify, 0, 0, true}, "not part of the stage");
-  row("meridian", {t_meridian, 0, 0, true}, "not part of the stage");
+  row("classify", {t_classify, 0, 0, true, -1, -1}, "not part of the stage");
+  row("meridian", {t_meridian, 0, 0, true, -1, -1}, "not part of the stage");
   row("stage_predicates", in_child([&] {
         const auto s = std::chrono::steady_clock::now();
         const InterfaceResult r = find_interfaces(a, cls, arr, po);
@@ -196,7 +208,7 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
-  std::printf("case,triangles,contact_triangles,method,seconds,peak_mb,baseline_mb,extra_mb,area,note\n");
+  std::printf("case,triangles,contact_triangles,method,seconds,cpu_seconds,peak_mb,baseline_mb,extra_mb,area,note\n");
   bench_case("engine5", m::build_example("engine5.obj"));
   bench_case("lugs_1e4", lug_contact(180, 18));
   if (!quick) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 
 #include "detail/to_surface_mesh.h"
 #include "interfaces/interfaces_detail.h"
@@ -90,27 +91,36 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     boxes_a.push_back(make_box(corners(*a.mesh, a.triangles[i]), 0.5 * params.contact_abs + sagitta(a, i), i));
   for (std::size_t i = 0; i < b.triangles.size(); ++i)
     boxes_b.push_back(make_box(corners(*b.mesh, b.triangles[i]), 0.5 * params.contact_abs + sagitta(b, i), i));
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
-                           [&](const Box& x, const Box& y) { pairs.emplace_back(x.info(), y.info()); });
-  std::sort(pairs.begin(), pairs.end());
-
+  // Each candidate pair is tested in the box_intersection_d callback (no pair list, no pair
+  // sort); the few pieces are sorted by (ia, ib) at the end, so the order is that of the sorted
+  // pairs (the candidate lists are ascending triangle indices).
+  // Exact coplanarity (Epick orientation: the static filter cannot decide an exactly
+  // coplanar quadruple, which then goes to exact arithmetic) is the expensive test: it runs
+  // last, once the cheap double tests (normals, clipping, distance, area) have passed, and
+  // once per (tA, vertex of tB): neighbouring tB share vertices.
   const K::Orientation_3 orientation;
-  for (const auto& [ia, ib] : pairs) {
+  std::unordered_map<std::uint64_t, bool> coplanar;
+  auto vertex_on_plane = [&](std::int32_t ta, const std::array<Vec3, 3>& pa, std::uint32_t vb, const Vec3& p) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ta)) << 32) | vb;
+    const auto it = coplanar.find(key);
+    if (it != coplanar.end()) return it->second;
+    const bool on = orientation(to_point(pa[0]), to_point(pa[1]), to_point(pa[2]), to_point(p)) == CGAL::COPLANAR;
+    coplanar.emplace(key, on);
+    return on;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> order;
+  auto test_pair = [&](std::size_t ia, std::size_t ib) {
     const std::int32_t ta = a.triangles[ia], tb = b.triangles[ib];
     const auto pa = corners(*a.mesh, ta), pb = corners(*b.mesh, tb);
     const Vec3 na_raw = cross(pa[1] - pa[0], pa[2] - pa[0]), nb_raw = cross(pb[1] - pb[0], pb[2] - pb[0]);
-    if (squared_norm(na_raw) == 0 || squared_norm(nb_raw) == 0) continue;
+    if (squared_norm(na_raw) == 0 || squared_norm(nb_raw) == 0) return;
     const Vec3 na = normalized(na_raw), nb = normalized(nb_raw);
     const double d = dot(na, nb);
     const double ntol =
         std::clamp(0.5 * (facet_angle(a, ia) + facet_angle(b, ib)), params.min_normal_rad, params.max_normal_rad);
     const double tol = params.contact_abs + sagitta(a, ia) + sagitta(b, ib);
     // Pairs that are no contact are left to find_crossings (interpenetration, whole meshes).
-    if (d >= 0 || std::acos(std::clamp(-d, -1.0, 1.0)) > ntol) continue;
-    bool exact = true;
-    for (int k = 0; k < 3 && exact; ++k)
-      exact = orientation(to_point(pa[0]), to_point(pa[1]), to_point(pa[2]), to_point(pb[k])) == CGAL::COPLANAR;
+    if (d >= 0 || std::acos(std::clamp(-d, -1.0, 1.0)) > ntol) return;
     Frame2 f;
     f.o = pa[0];
     f.n = na;
@@ -122,13 +132,15 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     poly = clip_left(poly, q0, q1);
     if (poly.size() >= 3) poly = clip_left(poly, q1, q2);
     if (poly.size() >= 3) poly = clip_left(poly, q2, q0);
-    if (poly.size() < 3) continue;
+    if (poly.size() < 3) return;
     const double area = area2(poly);
+    if (area <= params.min_piece_area) return;
     RawPiece piece;
     piece.ta = ta;
     piece.tb = tb;
-    piece.exact = exact;
     piece.area = area;
+    piece.polygon.reserve(poly.size());
+    piece.polygon_b.reserve(poly.size());
     for (const Vec2& q : poly) piece.polygon.push_back(f.to3(q));
     double dev = 0;
     for (const Vec3& p : piece.polygon) {
@@ -139,11 +151,26 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
       dev = std::max(dev, std::fabs(t));
       piece.polygon_b.push_back(p + na * t);
     }
+    // An exactly coplanar pair has dev at rounding level (far below tol): a pair beyond tol
+    // is no contact whether or not it is exact.
+    if (dev > tol) return;
+    const auto& trib = b.mesh->triangles[tb];
+    bool exact = true;
+    for (int k = 0; k < 3 && exact; ++k) exact = vertex_on_plane(ta, pa, trib[k], pb[k]);
+    piece.exact = exact;
     piece.deviation = exact ? 0 : dev;
-    if (!exact && dev > tol) continue;
-    if (area <= params.min_piece_area) continue;
+    order.emplace_back(ia, ib);
     result.pieces.push_back(std::move(piece));
-  }
+  };
+  CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
+                           [&](const Box& x, const Box& y) { test_pair(x.info(), y.info()); });
+  std::vector<std::size_t> perm(order.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) perm[k] = k;
+  std::sort(perm.begin(), perm.end(), [&](std::size_t x, std::size_t y) { return order[x] < order[y]; });
+  std::vector<RawPiece> sorted;
+  sorted.reserve(perm.size());
+  for (std::size_t k : perm) sorted.push_back(std::move(result.pieces[k]));
+  result.pieces = std::move(sorted);
   return result;
 }
 
@@ -156,10 +183,6 @@ std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const Triangle
   boxes_b.reserve(b.triangles.size());
   for (std::size_t t = 0; t < a.triangles.size(); ++t) boxes_a.push_back(make_box(corners(a, static_cast<std::int32_t>(t)), 0, t));
   for (std::size_t t = 0; t < b.triangles.size(); ++t) boxes_b.push_back(make_box(corners(b, static_cast<std::int32_t>(t)), 0, t));
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
-                           [&](const Box& x, const Box& y) { pairs.emplace_back(x.info(), y.info()); });
-  std::sort(pairs.begin(), pairs.end());
   const K::Do_intersect_3 do_intersect;
   // Two triangles cross only if each has vertices strictly on both sides of the other's
   // plane, and only one reaching through deeper than the tolerance can witness a
@@ -178,17 +201,21 @@ std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const Triangle
     return true;
   };
   const double touch = 1e-3 * contact_abs;
-  for (const auto& [ia, ib] : pairs) {
+  // Tested in the box_intersection_d callback; the crossings are sorted at the end.
+  auto test_pair = [&](std::size_t ia, std::size_t ib) {
     const auto pa = corners(a, static_cast<std::int32_t>(ia)), pb = corners(b, static_cast<std::int32_t>(ib));
     double lo_b, hi_b, lo_a, hi_a;  // pb about pa's plane, pa about pb's plane
-    if (!extent(pb, pa, lo_b, hi_b) || !extent(pa, pb, lo_a, hi_a)) continue;
-    if (!(lo_b < -touch && hi_b > touch && lo_a < -touch && hi_a > touch)) continue;
-    if (std::max(hi_b, -lo_b) <= contact_abs && std::max(hi_a, -lo_a) <= contact_abs) continue;
+    if (!extent(pb, pa, lo_b, hi_b) || !extent(pa, pb, lo_a, hi_a)) return;
+    if (!(lo_b < -touch && hi_b > touch && lo_a < -touch && hi_a > touch)) return;
+    if (std::max(hi_b, -lo_b) <= contact_abs && std::max(hi_a, -lo_a) <= contact_abs) return;
     const K::Triangle_3 x(to_point(pa[0]), to_point(pa[1]), to_point(pa[2]));
     const K::Triangle_3 y(to_point(pb[0]), to_point(pb[1]), to_point(pb[2]));
-    if (x.is_degenerate() || y.is_degenerate()) continue;
+    if (x.is_degenerate() || y.is_degenerate()) return;
     if (do_intersect(x, y)) out.emplace_back(static_cast<std::int32_t>(ia), static_cast<std::int32_t>(ib));
-  }
+  };
+  CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
+                           [&](const Box& x, const Box& y) { test_pair(x.info(), y.info()); });
+  std::sort(out.begin(), out.end());
   return out;
 }
 
