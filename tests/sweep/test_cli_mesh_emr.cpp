@@ -103,7 +103,7 @@ TEST_CASE("symhex mesh: flange complete (bolt-hole column)", "[sweep][cli][emr]"
   for (const char* intent : {"fine", "coarse"}) check_complete(mesh_model(bundled_example("flange.obj").string(), intent, "emr_flange_c"));
 }
 
-TEST_CASE("symhex mesh: hub_casing complete and conformal across the C10 interface", "[sweep][cli][emr][!mayfail]") {
+TEST_CASE("symhex mesh: hub_casing complete and conformal across the C10 interface", "[sweep][cli][emr]") {
   for (const char* intent : {"fine", "coarse"})
     check_complete(mesh_model(bundled_example("hub_casing.obj").string(), intent, "emr_hub_c"));
 }

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "decompose/decompose_detail.h"
 #include "decompose/plan_transition_bands.h"
@@ -76,6 +77,8 @@ struct ColumnBuild {
   double ext_lo = 0, ext_hi = 0;
   std::int32_t order = 1;
   std::vector<double> levels;
+  /// Side-by-side: free-surface / interface lines along the sweep inside the strip (s values).
+  std::vector<double> substrips;
   bool residual = false;
   std::string residual_note;
   std::string note;
@@ -470,8 +473,11 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   }
   // Does a free-surface or interface edge of the arrangement pass through the inside of the
   // column's (r, z) box? Then its segments would not be four-sided (material beside void).
-  auto crosses_labelled_edge = [&](const ColumnBuild& c) {
+  // `lines` (when given) gets the s value of every crossing edge that runs along the sweep at
+  // constant s (within the contact tolerance); `straight` is cleared when one does not.
+  auto crosses_labelled_edge = [&](const ColumnBuild& c, std::vector<double>* lines = nullptr, bool* straight = nullptr) {
     const double t = std::max(eps, tol.contact_abs());
+    bool crossed = false;
     const double s0 = c.strip_lo + t, s1 = c.strip_hi - t, e0 = c.ext_lo + t, e1 = c.ext_hi - t;
     if (!(s0 < s1 && e0 < e1)) return false;
     for (const auto& e : arr.edges) {
@@ -489,9 +495,30 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         if (p < 0) u0 = std::max(u0, r);
         else u1 = std::min(u1, r);
       }
-      if (!out && u0 < u1) return true;
+      if (!out && u0 < u1) {
+        crossed = true;
+        if (!lines) return true;
+        if (std::abs(ds) <= t) lines->push_back(sa);
+        else if (straight) *straight = false;
+      }
     }
-    return false;
+    return crossed;
+  };
+  // Side-by-side columns: the extent is the union of the material intervals on lines inside
+  // every sub-strip that overlap the feature's own extent [lo, hi].
+  auto extent_union = [&](ColumnBuild& c, double lo, double hi) {
+    std::vector<double> edges{c.strip_lo};
+    edges.insert(edges.end(), c.substrips.begin(), c.substrips.end());
+    edges.push_back(c.strip_hi);
+    double e0 = lo, e1 = hi;
+    for (std::size_t k = 0; k + 1 < edges.size(); ++k)
+      for (double frac : {0.1, 0.5, 0.9}) {
+        const double u = edges[k] + frac * (edges[k + 1] - edges[k]);
+        for (const auto& iv : material_intervals(c.radial_strip ? 1 : 0, u))
+          if (iv.first < hi - eps && iv.second > lo + eps) { e0 = std::min(e0, iv.first); e1 = std::max(e1, iv.second); }
+      }
+    c.ext_lo = e0;
+    c.ext_hi = e1;
   };
   {
     const std::vector<ColumnBuild> raw = cols;
@@ -501,9 +528,27 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         if (j != i) others.push_back(raw[j]);
       widen_strip(cols[i], centres[i], others);
       if (!extent_of(cols[i], centres[i])) { cols[i].ext_lo = raw[i].ext_lo; cols[i].ext_hi = raw[i].ext_hi; }
-      if (crosses_labelled_edge(cols[i])) {
-        cols[i] = raw[i];  // widening would put material beside void in the column: kept as it was
-        cols[i].note += "strip not widened (a free surface or interface would pass through the column); ";
+      std::vector<double> lines;
+      bool straight = true;
+      if (crosses_labelled_edge(cols[i], &lines, &straight)) {
+        // Free surfaces or interfaces along the sweep inside the widened strip (material beside
+        // void: the hub's pads meeting the ring, lugs, rim slots): when they all run at constant
+        // s, they split the column into sub-strips (segments side by side); else the column
+        // is kept as it was.
+        std::sort(lines.begin(), lines.end());
+        std::vector<double> sub;
+        const double lt = std::max(eps, tol.contact_abs());
+        for (double l : lines)
+          if ((sub.empty() || l - sub.back() > lt) && l > cols[i].strip_lo + lt && l < cols[i].strip_hi - lt) sub.push_back(l);
+        // Radial strips are not split yet (engine5's port column: not four-sided pieces).
+        if (straight && !sub.empty() && !cols[i].radial_strip) {
+          cols[i].substrips = sub;
+          extent_union(cols[i], raw[i].ext_lo, raw[i].ext_hi);
+          cols[i].note += "side-by-side segments (" + std::to_string(sub.size() + 1) + " sub-strips: free surfaces or interfaces run along the sweep); ";
+        } else {
+          cols[i] = raw[i];  // widening would put material beside void in the column: kept as it was
+          cols[i].note += "strip not widened (a free surface or interface would pass through the column); ";
+        }
       }
     }
   }
@@ -532,6 +577,9 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         m.strip_lo = std::min(a.strip_lo, b.strip_lo);
         m.strip_hi = std::max(a.strip_hi, b.strip_hi);
         m.residual = m.residual || b.residual;
+        m.substrips.insert(m.substrips.end(), b.substrips.begin(), b.substrips.end());
+        std::sort(m.substrips.begin(), m.substrips.end());
+        m.substrips.erase(std::unique(m.substrips.begin(), m.substrips.end()), m.substrips.end());
         const double centre = 0.5 * (centres[i] + centres[j]);
         if (!extent_of(m, centre)) { m.ext_lo = std::min(a.ext_lo, b.ext_lo); m.ext_hi = std::max(a.ext_hi, b.ext_hi); }
         m.ext_lo = std::min(m.ext_lo, std::min(a.ext_lo, b.ext_lo));
@@ -561,6 +609,15 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
       }
       c.note += ft.note + "; ";
     }
+    if (!c.substrips.empty()) {  // side by side: where material starts or ends in a sub-strip
+      std::vector<double> edges{c.strip_lo};
+      edges.insert(edges.end(), c.substrips.begin(), c.substrips.end());
+      edges.push_back(c.strip_hi);
+      for (std::size_t k = 0; k + 1 < edges.size(); ++k)
+        for (const auto& iv : material_intervals(c.radial_strip ? 1 : 0, 0.5 * (edges[k] + edges[k + 1])))
+          for (double l : {iv.first, iv.second})
+            if (l > c.ext_lo + eps && l < c.ext_hi - eps) c.levels.push_back(l);
+    }
     std::sort(c.levels.begin(), c.levels.end());
     std::vector<double> lv;
     for (double l : c.levels)
@@ -587,6 +644,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     c.strip_lo = snap(c.strip_lo, c.radial_strip ? 1 : 0);
     c.strip_hi = snap(c.strip_hi, c.radial_strip ? 1 : 0);
     for (double& l : c.levels) l = snap(l, c.radial_strip ? 0 : 1);
+    for (double& l : c.substrips) l = snap(l, c.radial_strip ? 1 : 0);
   }
 
   // ---- core radius --------------------------------------------------------------------------------
@@ -609,7 +667,9 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   for (const auto& c : cols) {
     const double m_ext = 0.05 * (c.ext_hi - c.ext_lo) + eps, m_strip = 0.05 * (c.strip_hi - c.strip_lo) + eps;
     auto pt = [&](double s, double e) { return c.radial_strip ? Vec2{e, s} : Vec2{s, e}; };
-    for (double s : {c.strip_lo, c.strip_hi}) {
+    std::vector<double> lines{c.strip_lo, c.strip_hi};
+    lines.insert(lines.end(), c.substrips.begin(), c.substrips.end());
+    for (double s : lines) {
       Vec2 a = pt(s, c.ext_lo - m_ext), b = pt(s, c.ext_hi + m_ext);
       a.x = std::max(a.x, 0.0);
       b.x = std::max(b.x, 0.0);
@@ -672,6 +732,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         k.kind = 1;
         k.column = static_cast<std::int32_t>(c);
         k.level = static_cast<std::int32_t>(std::upper_bound(col.levels.begin(), col.levels.end(), e) - col.levels.begin());
+        k.sub = static_cast<std::int32_t>(std::upper_bound(col.substrips.begin(), col.substrips.end(), s) - col.substrips.begin());
         return k;
       }
     }
@@ -691,6 +752,19 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   const auto& keys = built.region_keys;
   // Revolve: one cell per component; core: one per region; sector: one per column segment region.
   std::map<std::int32_t, std::int32_t> revolve_cell;
+  // Coarse intent, passes with bands: one revolve cell per connected piece of a component's
+  // revolve regions (plan_transition_bands.h), so the material beyond a band can be coarse
+  // while another piece of the component, beside a column without a band, stays fine.
+  std::vector<std::int32_t> revolve_piece(g.regions.size(), -1);
+  if (!bands.empty()) {
+    std::vector<char> revolve(g.regions.size(), 0);
+    std::vector<std::int32_t> comp(g.regions.size(), -1);
+    for (std::size_t r = 0; r < g.regions.size(); ++r) {
+      revolve[r] = keys[r].kind == 0;
+      comp[r] = keys[r].component;
+    }
+    revolve_piece = detail::find_revolve_pieces(g, revolve, comp);
+  }
   auto new_cell = [&](CellKind kind, std::int32_t comp) {
     EmrCell c;
     c.id = static_cast<std::int32_t>(emr.cells.size());
@@ -703,8 +777,9 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     const auto& k = keys[r];
     std::int32_t cell = -1;
     if (k.kind == 0) {
-      auto it = revolve_cell.find(k.component);
-      if (it == revolve_cell.end()) it = revolve_cell.emplace(k.component, new_cell(CellKind::kRevolve, k.component)).first;
+      const std::int32_t key = revolve_piece[r] >= 0 ? revolve_piece[r] : k.component;  // pieces or components, never both
+      auto it = revolve_cell.find(key);
+      if (it == revolve_cell.end()) it = revolve_cell.emplace(key, new_cell(CellKind::kRevolve, k.component)).first;
       cell = it->second;
     } else if (k.kind == 3) {
       cell = new_cell(CellKind::kTransition, k.component);
@@ -730,29 +805,42 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     col.sweep = cb.sweep;
     for (auto fi : cb.features) col.footprints.push_back(features[fi].footprint);
     col.note = cb.note;
-    std::vector<std::pair<double, std::int32_t>> segs;  // (position along the sweep, region)
+    col.substrip_lines = cb.substrips;
+    col.strip_lo = cb.strip_lo;
+    col.strip_hi = cb.strip_hi;
+    col.radial_strip = cb.radial_strip;
+    col.level_lines.push_back(cb.ext_lo);
+    col.level_lines.insert(col.level_lines.end(), cb.levels.begin(), cb.levels.end());
+    col.level_lines.push_back(cb.ext_hi);
+    // (position along the sweep, sub-strip, region): stacked segments by position, side-by-side
+    // ones by (level, sub-strip).
+    std::vector<std::tuple<double, std::int32_t, std::int32_t>> segs;
     for (std::size_t r = 0; r < g.regions.size(); ++r) {
       if (keys[r].kind != 1 || keys[r].column != static_cast<std::int32_t>(c)) continue;
       double mn = 1e300;
       for (const Vec2& p : detail::loop_points(g, g.regions[r].loops[0])) mn = std::min(mn, cb.radial_strip ? p.x : p.y);
-      segs.push_back({mn, static_cast<std::int32_t>(r)});
+      segs.push_back({cb.substrips.empty() ? mn : static_cast<double>(keys[r].level), keys[r].sub, static_cast<std::int32_t>(r)});
     }
     std::sort(segs.begin(), segs.end());
     bool four_sided = true;
     std::string problem;
-    for (const auto& [pos, r] : segs) {
-      (void)pos;
+    for (const auto& [pos, sub, r] : segs) {
       const CellRegion& R = g.regions[r];
       ColumnSegment s;
       s.region = r;
       s.component = R.component;
       s.cell = R.cell;
+      s.level = cb.substrips.empty() ? static_cast<std::int32_t>(col.segments.size()) : keys[r].level;
+      s.substrip = sub;
       col.components.push_back(R.component);
       if (R.loops.size() != 1) { four_sided = false; problem = "a segment region has holes"; }
       // Linking runs: uses lying on the strip lines (sides[1] on the far line for axial: r = hi;
       // radial: sides[1] on z = lo).
       const auto& loop = R.loops[0];
-      const double line1 = cb.radial_strip ? cb.strip_lo : cb.strip_hi, line3 = cb.radial_strip ? cb.strip_hi : cb.strip_lo;
+      // The sub-strip's own lines (the strip's when there is one).
+      const double sub_lo = sub > 0 ? cb.substrips[sub - 1] : cb.strip_lo;
+      const double sub_hi = sub < static_cast<std::int32_t>(cb.substrips.size()) ? cb.substrips[sub] : cb.strip_hi;
+      const double line1 = cb.radial_strip ? sub_lo : sub_hi, line3 = cb.radial_strip ? sub_hi : sub_lo;
       const double ltol = std::max(eps, tol.contact_abs());
       auto on_line = [&](const EdgeUse& u, double line) {
         for (const Vec2& p : detail::edge_use_points(g, u))

@@ -24,11 +24,12 @@ struct FaceKey {
   std::int32_t kind = 0;     ///< 0 revolve, 1 column segment, 2 core, 3 transition band (column = band index)
   std::int32_t column = -1;  ///< column index (kind 1)
   std::int32_t level = -1;   ///< level interval inside the column (kind 1)
+  std::int32_t sub = 0;      ///< sub-strip inside the column (kind 1, side-by-side columns)
   /// The face lies in a footprint region outside every column: dropped when it is a sliver
   /// (area below `sliver_width` × half its perimeter) after merging. Not part of equality.
   bool may_be_sliver = false;
   bool operator==(const FaceKey& o) const {
-    return component == o.component && kind == o.kind && column == o.column && level == o.level;
+    return component == o.component && kind == o.kind && column == o.column && level == o.level && sub == o.sub;
   }
   bool operator!=(const FaceKey& o) const { return !(*this == o); }
 };

@@ -93,6 +93,137 @@ std::vector<std::vector<std::uint32_t>> region_rows(const detail::ProfileMesh& p
   return rows;
 }
 
+// The layers of a side-by-side column: its (level, sub-strip) grid of pieces, material ones
+// from the profile mesh's mapped rows, void ones interpolated (transfinite, from the
+// neighbouring pieces' rows or straight between the grid corners); each layer is one row
+// across all sub-strips. Fills layers, layer_segment (a segment of the band's level),
+// layer_level and substrip_nodes.
+void side_by_side_layers(const detail::ProfileMesh& pm, const CellGraph& g, const Column& col, const std::string& cw,
+                         ColumnMeshInput& in) {
+  const std::vector<Vec2>& nodes2d = pm.result.mesh.nodes;
+  const int nl = static_cast<int>(col.level_lines.size()) - 1, ns = static_cast<int>(col.substrip_lines.size()) + 1;
+  if (nl < 1) throw GeometryError(cw + ": no level lines");
+  using Rows = std::vector<std::vector<Vec2>>;
+  std::vector<std::vector<Rows>> piece(nl, std::vector<Rows>(ns));
+  std::vector<std::vector<std::int32_t>> seg_of(nl, std::vector<std::int32_t>(ns, -1));
+  std::vector<int> rows_of(nl, -1), nodes_of(ns, -1);
+  // Pieces are indexed by their position p along a layer (p = 0 at the sides[3] end): axial
+  // layers run r from strip_lo up (p = sub-strip), radial ones z from strip_hi down.
+  const bool radial = col.radial_strip;
+  for (std::size_t s = 0; s < col.segments.size(); ++s) {
+    const ColumnSegment& seg = col.segments[s];
+    if (seg.level < 0 || seg.level >= nl || seg.substrip < 0 || seg.substrip >= ns)
+      throw GeometryError(cw + ": segment " + std::to_string(s) + " is not one piece of the column's grid");
+    const int p = radial ? ns - 1 - seg.substrip : seg.substrip;
+    if (seg_of[seg.level][p] >= 0) throw GeometryError(cw + ": two segments in one piece of the column's grid");
+    const auto rows = region_rows(pm, g, seg.region, seg.sides, cw + " segment " + std::to_string(s));
+    Rows& P = piece[seg.level][p];
+    for (const auto& row : rows) {
+      std::vector<Vec2> line;
+      for (auto v : row) line.push_back(nodes2d[v]);
+      P.push_back(std::move(line));
+    }
+    seg_of[seg.level][p] = static_cast<std::int32_t>(s);
+    const int R = static_cast<int>(P.size()) - 1, C = static_cast<int>(P.front().size()) - 1;
+    if ((rows_of[seg.level] >= 0 && rows_of[seg.level] != R) || (nodes_of[p] >= 0 && nodes_of[p] != C))
+      throw GeometryError(cw + ": side-by-side segments of one level (or sub-strip) have different counts");
+    rows_of[seg.level] = R;
+    nodes_of[p] = C;
+  }
+  for (int l = 0; l < nl; ++l)
+    if (rows_of[l] < 0) throw GeometryError(cw + ": level " + std::to_string(l) + " holds no material");
+  for (int s = 0; s < ns; ++s)
+    if (nodes_of[s] < 0) throw GeometryError(cw + ": sub-strip " + std::to_string(s) + " holds no material");
+  auto line_s = [&](int s) { return s == 0 ? col.strip_lo : s == ns ? col.strip_hi : col.substrip_lines[s - 1]; };
+  // (s along the strip, e along the sweep) -> (r, z); sub-strips run from sides[3] (s = 0 end).
+  auto pt = [&](double sv, double ev) { return radial ? Vec2{ev, sv} : Vec2{sv, ev}; };
+  auto fractions = [](const std::vector<Vec2>& line) {
+    std::vector<double> f(line.size(), 0.0);
+    for (std::size_t i = 1; i < line.size(); ++i) f[i] = f[i - 1] + norm(line[i] - line[i - 1]);
+    for (double& x : f) x = f.back() > 0 ? x / f.back() : 0.0;
+    return f;
+  };
+  for (int l = 0; l < nl; ++l)
+    for (int s = 0; s < ns; ++s) {
+      if (seg_of[l][s] >= 0) continue;
+      const int R = rows_of[l], C = nodes_of[s];
+      // Corners in the piece's own frame: row 0 at the level's first line, node 0 at the sub-strip's sides[3] end.
+      const double e0 = col.level_lines[l], e1 = col.level_lines[l + 1];
+      const double s0 = radial ? line_s(ns - s) : line_s(s), s1 = radial ? line_s(ns - s - 1) : line_s(s + 1);
+      // Reference spacings: a material piece of the same sub-strip (across) and of the same level (along).
+      std::vector<double> fa, fe;
+      for (int l2 = 0; l2 < nl && fa.empty(); ++l2)
+        if (seg_of[l2][s] >= 0) fa = fractions(piece[l2][s].front());
+      for (int s2 = 0; s2 < ns && fe.empty(); ++s2)
+        if (seg_of[l][s2] >= 0) {
+          std::vector<Vec2> side;
+          for (const auto& row : piece[l][s2]) side.push_back(row.front());
+          fe = fractions(side);
+        }
+      std::vector<Vec2> bottom(C + 1), top(C + 1), left(R + 1), right(R + 1);
+      for (int i = 0; i <= C; ++i) {
+        bottom[i] = pt(s0 + fa[i] * (s1 - s0), e0);
+        top[i] = pt(s0 + fa[i] * (s1 - s0), e1);
+      }
+      for (int j = 0; j <= R; ++j) {
+        left[j] = pt(s0, e0 + fe[j] * (e1 - e0));
+        right[j] = pt(s1, e0 + fe[j] * (e1 - e0));
+      }
+      if (l > 0 && seg_of[l - 1][s] >= 0) bottom = piece[l - 1][s].back();
+      if (l + 1 < nl && seg_of[l + 1][s] >= 0) top = piece[l + 1][s].front();
+      if (s > 0 && seg_of[l][s - 1] >= 0)
+        for (int j = 0; j <= R; ++j) left[j] = piece[l][s - 1][j].back();
+      if (s + 1 < ns && seg_of[l][s + 1] >= 0)
+        for (int j = 0; j <= R; ++j) right[j] = piece[l][s + 1][j].front();
+      Rows& P = piece[l][s];
+      P.assign(R + 1, std::vector<Vec2>(C + 1));
+      for (int j = 0; j <= R; ++j)
+        for (int i = 0; i <= C; ++i) {
+          const double u = static_cast<double>(i) / C, v = static_cast<double>(j) / R;
+          P[j][i] = left[j] * (1 - u) + right[j] * u + bottom[i] * (1 - v) + top[i] * v -
+                    (bottom[0] * (1 - u) * (1 - v) + bottom[C] * u * (1 - v) + top[0] * (1 - u) * v + top[C] * u * v);
+        }
+      P[0] = bottom;
+      P[R] = top;
+      for (int j = 0; j <= R; ++j) {
+        P[j][0] = left[j];
+        P[j][C] = right[j];
+      }
+    }
+  // Layers: one row across every sub-strip (pieces in the order s = 0.. along the layer).
+  in.substrip_nodes.clear();
+  int acc = 0;
+  for (int s = 0; s + 1 < ns; ++s) {
+    acc += nodes_of[s];
+    in.substrip_nodes.push_back(acc);
+  }
+  for (int l = 0; l < nl; ++l) {
+    std::int32_t first_seg = -1;
+    for (int s = 0; s < ns && first_seg < 0; ++s) first_seg = seg_of[l][s];
+    for (int j = 0; j <= rows_of[l]; ++j) {
+      std::vector<Vec2> layer;
+      for (int s = 0; s < ns; ++s) {
+        const auto& row = piece[l][s][j];
+        if (!layer.empty()) {
+          if (norm(layer.back() - row.front()) > 0) throw GeometryError(cw + ": side-by-side pieces do not share their nodes");
+          layer.insert(layer.end(), row.begin() + 1, row.end());
+        } else {
+          layer = row;
+        }
+      }
+      if (j == 0 && l > 0) {
+        if (in.layers.back() != layer) throw GeometryError(cw + ": consecutive levels do not share their layer");
+        continue;
+      }
+      if (j > 0) {
+        in.layer_segment.push_back(first_seg);
+        in.layer_level.push_back(l);
+      }
+      in.layers.push_back(std::move(layer));
+    }
+  }
+}
+
 }  // namespace
 
 EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOptions& options,
@@ -284,7 +415,8 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
           const std::string cw = "column " + std::to_string(col.id) + " (" + what + ")";
           if (!&mesh_swept_column) throw GeometryError(cw + ": swept columns are not meshed in this build yet");
           ColumnMeshInput in;
-          for (std::size_t s = 0; s < col.segments.size(); ++s) {
+          if (!col.substrip_lines.empty()) side_by_side_layers(pm, g, col, cw, in);
+          for (std::size_t s = 0; s < col.segments.size() && col.substrip_lines.empty(); ++s) {
             const ColumnSegment& seg = col.segments[s];
             const auto rows = region_rows(pm, g, seg.region, seg.sides, cw + " segment " + std::to_string(s));
             for (std::size_t k = 0; k < rows.size(); ++k) {

@@ -222,6 +222,24 @@ ProfileMesh mesh_cell_graph(const Assembly& assembly, const Emr& emr, const Prof
   };
   for (const Column& c : emr.columns)
     for (const ColumnSegment& s : c.segments) force_mapped(s.region, s.sides);
+  // Side-by-side segments: every segment of a level has the same layer count, every segment
+  // of a sub-strip the same transverse count, also across void (neighbours share the curve).
+  for (const Column& c : emr.columns) {
+    if (c.substrip_lines.empty()) continue;
+    auto link = [&](const std::vector<EdgeUse>& x, const std::vector<EdgeUse>& y, const std::string& what) {
+      const int a = side_single_curve(x), b = side_single_curve(y);
+      if (a < 0 || b < 0)
+        pm.warnings.push_back("column " + std::to_string(c.id) + ": " + what + " is not one curve; its count is not linked across void");
+      else if (a != b)
+        in.links.push_back({CurveCountLink::Kind::kEqual, {a, b}, 0});
+    };
+    for (std::size_t i = 0; i < c.segments.size(); ++i)
+      for (std::size_t j = i + 1; j < c.segments.size(); ++j) {
+        const ColumnSegment &x = c.segments[i], &y = c.segments[j];
+        if (x.level == y.level) link(x.sides[1], y.sides[1], "a linking side");
+        else if (x.substrip == y.substrip) link(x.sides[0], y.sides[0], "a transverse side");
+      }
+  }
   for (std::size_t b = 0; b < emr.transitions.size(); ++b) {
     const TransitionBand& band = emr.transitions[b];
     force_mapped(band.region, band.sides);

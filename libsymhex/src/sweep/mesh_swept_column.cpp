@@ -283,6 +283,95 @@ bool quad_valid(const std::vector<Vec2>& x, const Quad& q) {
 
 std::string column_name(const Column& column) { return "column " + std::to_string(column.id); }
 
+// A wall: an open section curve between two sub-strip lines (or back to the same one), in
+// (U, V), its ends exactly on the lines.
+struct Wall {
+  std::int32_t component = -1;
+  std::vector<Vec2> uv;
+};
+
+// The pieces of an open section curve (s, θ) that leave the sub-strip lines `hug_s` (s values,
+// within `d` of one: hugging the line, i.e. the free surface or interface along it), each
+// with its ends moved onto the line it leaves / reaches. Returns false when a piece starts or
+// ends away from every line (it then leaves the sector or crosses a linking side).
+bool split_at_lines(const SectionCurve& c, const std::vector<double>& hug_s, double d, std::vector<std::vector<Vec2>>& out,
+                    std::vector<std::array<int, 2>>& ends) {
+  auto line_of = [&](const Vec2& p) {
+    int best = -1;
+    double bd = d;
+    for (std::size_t i = 0; i < hug_s.size(); ++i)
+      if (std::abs(p.x - hug_s[i]) <= bd) { bd = std::abs(p.x - hug_s[i]); best = static_cast<int>(i); }
+    return best;
+  };
+  const auto& P = c.points;
+  std::size_t i = 0;
+  while (i < P.size()) {
+    if (line_of(P[i]) >= 0) { ++i; continue; }
+    // A piece off every line: from the last hugging point before it to the first after it.
+    if (i == 0) return false;
+    std::size_t j = i;
+    while (j < P.size() && line_of(P[j]) < 0) ++j;
+    if (j == P.size()) return false;
+    std::vector<Vec2> piece(P.begin() + static_cast<long>(i) - 1, P.begin() + static_cast<long>(j) + 1);
+    const int a = line_of(piece.front()), b = line_of(piece.back());
+    piece.front().x = hug_s[a];
+    piece.back().x = hug_s[b];
+    out.push_back(std::move(piece));
+    ends.push_back({a, b});
+    i = j;
+  }
+  return true;
+}
+
+// The bounded faces of a planar graph of curves (polylines between points; closed loops
+// excluded), traced with the face on the left: counter-clockwise loops of (curve, reversed).
+std::vector<std::vector<CurveRef>> trace_faces(const std::vector<Vec2>& points, const std::vector<Curve>& curves,
+                                               const std::vector<int>& use, const std::string& name) {
+  struct Dart { int curve; bool rev; int from, to; double angle; };
+  std::vector<Dart> darts;
+  auto polyline = [&](int c, bool rev) {
+    std::vector<Vec2> p{points[curves[c].start]};
+    if (curves[c].mode == CurveMode::kNodes) p.insert(p.end(), curves[c].nodes.begin(), curves[c].nodes.end());
+    else p.insert(p.end(), curves[c].shape.begin(), curves[c].shape.end());
+    p.push_back(points[curves[c].end]);
+    if (rev) std::reverse(p.begin(), p.end());
+    return p;
+  };
+  for (int c : use)
+    for (bool rev : {false, true}) {
+      const auto p = polyline(c, rev);
+      const Vec2 d = p[1] - p[0];
+      darts.push_back({c, rev, rev ? curves[c].end : curves[c].start, rev ? curves[c].start : curves[c].end, std::atan2(d.y, d.x)});
+    }
+  std::vector<std::vector<int>> out_at(points.size());
+  for (std::size_t i = 0; i < darts.size(); ++i) out_at[darts[i].from].push_back(static_cast<int>(i));
+  for (auto& v : out_at) std::sort(v.begin(), v.end(), [&](int a, int b) { return darts[a].angle < darts[b].angle; });
+  std::vector<char> done(darts.size(), 0);
+  std::vector<std::vector<CurveRef>> faces;
+  for (std::size_t d0 = 0; d0 < darts.size(); ++d0) {
+    if (done[d0]) continue;
+    std::vector<CurveRef> loop;
+    std::vector<Vec2> poly;
+    int d = static_cast<int>(d0);
+    for (std::size_t guard = 0; !done[d] && guard <= darts.size(); ++guard) {
+      done[d] = 1;
+      loop.push_back({darts[d].curve, darts[d].rev});
+      const auto p = polyline(darts[d].curve, darts[d].rev);
+      poly.insert(poly.end(), p.begin(), p.end() - 1);
+      // Next: at the end point, the outgoing dart just clockwise of the twin.
+      const int twin = d ^ 1;
+      const auto& around = out_at[darts[d].to];
+      const auto it = std::find(around.begin(), around.end(), twin);
+      if (it == around.end()) throw InternalError(name + ": broken cross-section graph");
+      const std::size_t k = static_cast<std::size_t>(it - around.begin());
+      d = around[(k + around.size() - 1) % around.size()];
+    }
+    if (d != static_cast<int>(d0)) throw InternalError(name + ": a cross-section face does not close");
+    if (signed_area(poly) > 0) faces.push_back(std::move(loop));
+  }
+  return faces;
+}
+
 }  // namespace
 
 ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, const Column& column,
@@ -310,6 +399,12 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   if (static_cast<int>(input.layer_segment.size()) != L)
     throw GeometryError(name + ": layer_segment has " + std::to_string(input.layer_segment.size()) + " entries, expected " +
                         std::to_string(L));
+  const bool side_by_side = !input.substrip_nodes.empty();
+  if (side_by_side && static_cast<int>(input.layer_level.size()) != L)
+    throw GeometryError(name + ": layer_level has " + std::to_string(input.layer_level.size()) + " entries, expected " +
+                        std::to_string(L));
+  for (int i : input.substrip_nodes)
+    if (i <= 0 || i >= C) throw GeometryError(name + ": a sub-strip line at layer node " + std::to_string(i) + " is not inside the layer");
   for (std::int32_t g : input.layer_segment)
     if (g < 0 || g >= static_cast<std::int32_t>(column.segments.size()))
       throw GeometryError(name + ": layer band in segment " + std::to_string(g) + ", which does not exist");
@@ -360,11 +455,12 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
 
   // ---- feature loops: every segment's component sliced at the segment's middle layer ----
   std::vector<FeatureLoop> loops;
+  std::vector<Wall> walls;
   const double dup_tol = std::max(0.05 * input.size_abs, tol.floor_abs());
   for (std::int32_t g = 0; g < static_cast<std::int32_t>(column.segments.size()); ++g) {
     int kb = -1, ke = -1;
     for (int b = 0; b < L; ++b)
-      if (input.layer_segment[b] == g) {
+      if (side_by_side ? input.layer_level[b] == column.segments[g].level : input.layer_segment[b] == g) {
         if (kb < 0) kb = b;
         ke = b + 1;
       }
@@ -373,7 +469,43 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     const Component& comp = assembly.components[seg.component];
     const auto mid = interpolate_layer(input.layers, 0.5 * (kb + ke));
     const auto curves = slice_by_revolved_polyline(comp.mesh, axis, mid, theta_b, theta_e);
+    // Side by side: the sub-strip lines' s on this layer, and s = 0, 1 (open pieces hugging
+    // them are those surfaces; the pieces between two lines are walls).
+    std::vector<double> hug_s;
+    double mid_len = 0;
+    if (side_by_side) {
+      std::vector<double> acc(mid.size(), 0.0);
+      for (std::size_t i = 1; i < mid.size(); ++i) acc[i] = acc[i - 1] + norm(mid[i] - mid[i - 1]);
+      mid_len = acc.back();
+      for (int i : input.substrip_nodes) hug_s.push_back(acc[i] / mid_len);
+    }
     for (const SectionCurve& c : curves) {
+      if (!c.closed && side_by_side && !hugs_linking_side(c, mid)) {
+        std::vector<std::vector<Vec2>> pieces;
+        std::vector<std::array<int, 2>> ends;
+        std::vector<double> lines = hug_s;
+        if (!split_at_lines(c, lines, 0.01, pieces, ends))
+          throw GeometryError(name + ": component '" + comp.name + "' in segment " + std::to_string(g) +
+                              ": a feature of the section leaves the master sector or crosses a linking side (near s = " +
+                              std::to_string(c.points.front().x) + ", θ = " + std::to_string(c.points.front().y) + ")");
+        for (std::size_t w = 0; w < pieces.size(); ++w) {
+          Wall wall;
+          wall.component = seg.component;
+          for (const Vec2& p : pieces[w]) wall.uv.push_back({plane.u_of_t(t_of_s(mid, p.x)), plane.v_of_theta(p.y)});
+          wall.uv.front().x = plane.U[input.substrip_nodes[ends[w][0]]];
+          wall.uv.back().x = plane.U[input.substrip_nodes[ends[w][1]]];
+          // One orientation: from the lower line (same line: the lower V) up.
+          if (ends[w][0] > ends[w][1] || (ends[w][0] == ends[w][1] && wall.uv.front().y > wall.uv.back().y))
+            std::reverse(wall.uv.begin(), wall.uv.end());
+          bool dup = false;
+          for (const Wall& o : walls)
+            if (norm(o.uv.front() - wall.uv.front()) <= dup_tol && norm(o.uv.back() - wall.uv.back()) <= dup_tol &&
+                polygon_hausdorff(o.uv, wall.uv) <= dup_tol)
+              dup = true;
+          if (!dup) walls.push_back(std::move(wall));
+        }
+        continue;
+      }
       // A linking side on a faceted free surface (the strip ends where the material does)
       // slices the facets' chords just inside it: open curves hugging s = 0 or s = 1 within
       // the chord sagitta are that surface, not a feature.
@@ -396,6 +528,20 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       if (!(p.x > U0 + margin && p.x < UC - margin && p.y > V0 + margin && p.y < V1 - margin))
         throw GeometryError(name + ": a feature loop of component '" + assembly.components[l.component].name +
                             "' touches the boundary of the master sector's cross-section");
+  for (const FeatureLoop& l : loops)
+    for (int i : input.substrip_nodes) {
+      bool below = false, above = false;
+      for (const Vec2& p : l.uv) {
+        below = below || p.x < plane.U[i] + margin;
+        above = above || p.x > plane.U[i] - margin;
+      }
+      if (below && above)
+        throw GeometryError(name + ": a feature loop of component '" + assembly.components[l.component].name +
+                            "' crosses a sub-strip line (a free surface or interface along the sweep)");
+    }
+  std::sort(walls.begin(), walls.end(), [](const Wall& a, const Wall& b) {
+    return std::make_pair(a.uv.front().x, a.uv.front().y) < std::make_pair(b.uv.front().x, b.uv.front().y);
+  });
   for (std::size_t a = 0; a < loops.size(); ++a) {
     double best = INFINITY;
     for (std::size_t b = 0; b < loops.size(); ++b)
@@ -409,6 +555,14 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   // ---- the cross-section's planar graph -------------------------------------------------
   QuadMeshInput qin;
   qin.size = input.size_abs;
+  // Curves: 0-3 the sector's sides (stacked columns; side by side they are split at the
+  // sub-strip lines: side_curves lists the pieces of each), then one per feature loop, then
+  // (side by side) the sub-strip line pieces and the walls.
+  std::array<std::vector<int>, 4> side_curves{std::vector<int>{0}, {1}, {2}, {3}};
+  std::vector<int> loop_curve(loops.size());
+  for (std::size_t l = 0; l < loops.size(); ++l) loop_curve[l] = static_cast<int>(4 + l);
+  std::vector<int> fixed_curves;  // sub-strip line pieces and walls: their nodes never move
+  std::vector<std::array<int, 2>> line_points;  // side by side: each sub-strip line's points on θ0 and θ1
   qin.points = {{U0, V0}, {UC, V0}, {UC, V1}, {U0, V1}};
   {
     Curve c0;
@@ -436,6 +590,49 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     for (int q = K - 1; q >= 1; --q) c3.nodes.push_back({U0, plane.v_of_theta(theta_unwrapped(j0 + q))});
     c3.name = name + " arc s = 0";
     qin.curves = {c0, c1, c2, c3};
+    if (side_by_side) {
+      // The periodic sides split at the sub-strip lines' layer nodes.
+      qin.curves.clear();
+      std::vector<int> cut{0};
+      cut.insert(cut.end(), input.substrip_nodes.begin(), input.substrip_nodes.end());
+      cut.push_back(C);
+      std::vector<int> p0(cut.size()), p1(cut.size());
+      for (std::size_t i = 0; i < cut.size(); ++i) {
+        p0[i] = i == 0 ? 0 : i + 1 == cut.size() ? 1 : static_cast<int>(qin.points.size());
+        if (p0[i] >= 4) qin.points.push_back({plane.U[cut[i]], V0});
+        p1[i] = i == 0 ? 3 : i + 1 == cut.size() ? 2 : static_cast<int>(qin.points.size());
+        if (p1[i] >= 4) qin.points.push_back({plane.U[cut[i]], V1});
+      }
+      side_curves = {};
+      for (std::size_t i = 0; i + 1 < cut.size(); ++i) {
+        Curve a;
+        a.start = p0[i];
+        a.end = p0[i + 1];
+        a.mode = CurveMode::kNodes;
+        for (int q = cut[i] + 1; q < cut[i + 1]; ++q) a.nodes.push_back({plane.U[q], V0});
+        a.name = name + " periodic side θ0 piece " + std::to_string(i);
+        side_curves[0].push_back(static_cast<int>(qin.curves.size()));
+        qin.curves.push_back(std::move(a));
+      }
+      side_curves[1].push_back(static_cast<int>(qin.curves.size()));
+      qin.curves.push_back(c1);
+      for (std::size_t i = cut.size() - 1; i >= 1; --i) {
+        Curve a;
+        a.start = p1[i];
+        a.end = p1[i - 1];
+        a.mode = CurveMode::kNodes;
+        for (int q = cut[i] - 1; q > cut[i - 1]; --q) a.nodes.push_back({plane.U[q], V1});
+        a.name = name + " periodic side θ1 piece " + std::to_string(i - 1);
+        side_curves[2].push_back(static_cast<int>(qin.curves.size()));
+        qin.curves.push_back(std::move(a));
+      }
+      side_curves[3].push_back(static_cast<int>(qin.curves.size()));
+      qin.curves.push_back(c3);
+      const int base_curves = static_cast<int>(qin.curves.size());
+      for (std::size_t l = 0; l < loops.size(); ++l) loop_curve[l] = base_curves + static_cast<int>(l);
+      // Sub-strip lines from θ0 to θ1, split where walls end on them.
+      for (std::size_t i = 1; i + 1 < cut.size(); ++i) line_points.push_back({p0[i], p1[i]});
+    }
   }
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const int p = static_cast<int>(qin.points.size());
@@ -450,19 +647,94 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     c.name = name + " loop " + std::to_string(l) + " of '" + assembly.components[loops[l].component].name + "'";
     qin.curves.push_back(std::move(c));
   }
+  if (side_by_side) {
+    // Sub-strip line pieces between the walls' ends, the walls, then the faces of that graph.
+    const double lm = std::max(margin, 1e-9 * (UC - U0));
+    std::vector<std::vector<std::pair<double, int>>> on_line(line_points.size());  // (V, point)
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      int ends[2];
+      for (int e = 0; e < 2; ++e) {
+        const Vec2 q = e == 0 ? walls[w].uv.front() : walls[w].uv.back();
+        int li = -1;
+        for (std::size_t i = 0; i < input.substrip_nodes.size(); ++i)
+          if (plane.U[input.substrip_nodes[i]] == q.x) li = static_cast<int>(i);
+        if (li < 0) throw InternalError(name + ": a wall does not end on a sub-strip line");
+        if (!(q.y > V0 + lm && q.y < V1 - lm))
+          throw GeometryError(name + ": a wall of component '" + assembly.components[walls[w].component].name +
+                              "' ends on the master sector's periodic side");
+        int pid = -1;
+        for (const auto& [v, pt] : on_line[li])
+          if (std::abs(v - q.y) <= lm) pid = pt;
+        if (pid < 0) {
+          pid = static_cast<int>(qin.points.size());
+          qin.points.push_back(q);
+          on_line[li].push_back({q.y, pid});
+        }
+        ends[e] = pid;
+      }
+      Curve c;
+      c.start = ends[0];
+      c.end = ends[1];
+      c.shape.assign(walls[w].uv.begin() + 1, walls[w].uv.end() - 1);
+      c.mode = CurveMode::kFree;
+      c.name = name + " wall " + std::to_string(w) + " of '" + assembly.components[walls[w].component].name + "'";
+      fixed_curves.push_back(static_cast<int>(qin.curves.size()));
+      qin.curves.push_back(std::move(c));
+    }
+    for (std::size_t i = 0; i < line_points.size(); ++i) {
+      std::sort(on_line[i].begin(), on_line[i].end());
+      std::vector<int> pts{line_points[i][0]};
+      for (const auto& [v, pt] : on_line[i]) pts.push_back(pt);
+      pts.push_back(line_points[i][1]);
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        Curve c;
+        c.start = pts[k];
+        c.end = pts[k + 1];
+        c.mode = CurveMode::kFree;
+        c.name = name + " sub-strip line " + std::to_string(i) + " piece " + std::to_string(k);
+        fixed_curves.push_back(static_cast<int>(qin.curves.size()));
+        qin.curves.push_back(std::move(c));
+      }
+    }
+    std::vector<int> use;
+    for (const auto& sc : side_curves) use.insert(use.end(), sc.begin(), sc.end());
+    use.insert(use.end(), fixed_curves.begin(), fixed_curves.end());
+    const auto faces = trace_faces(qin.points, qin.curves, use, name);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      Region outer;
+      outer.loops.push_back(faces[f]);
+      std::vector<Vec2> poly;
+      for (const CurveRef& r : faces[f]) {
+        const Curve& c = qin.curves[r.curve];
+        std::vector<Vec2> p{qin.points[c.start]};
+        if (c.mode == CurveMode::kNodes) p.insert(p.end(), c.nodes.begin(), c.nodes.end());
+        else p.insert(p.end(), c.shape.begin(), c.shape.end());
+        p.push_back(qin.points[c.end]);
+        if (r.reversed) std::reverse(p.begin(), p.end());
+        poly.insert(poly.end(), p.begin(), p.end() - 1);
+      }
+      for (std::size_t l = 0; l < loops.size(); ++l)
+        if (loops[l].parent < 0 && point_in_polygon(loops[l].uv[0], poly)) outer.loops.push_back({{loop_curve[l], true}});
+      outer.label = 0;
+      outer.name = name + " cross-section face " + std::to_string(f);
+      qin.regions.push_back(std::move(outer));
+    }
+  }
   {
-    Region outer;
-    outer.loops.push_back({{0, false}, {1, false}, {2, false}, {3, false}});
-    for (std::size_t l = 0; l < loops.size(); ++l)
-      if (loops[l].parent < 0) outer.loops.push_back({{static_cast<int>(4 + l), true}});
-    outer.label = 0;
-    outer.name = name + " cross-section";
-    qin.regions.push_back(std::move(outer));
+    if (!side_by_side) {
+      Region outer;
+      outer.loops.push_back({{0, false}, {1, false}, {2, false}, {3, false}});
+      for (std::size_t l = 0; l < loops.size(); ++l)
+        if (loops[l].parent < 0) outer.loops.push_back({{static_cast<int>(4 + l), true}});
+      outer.label = 0;
+      outer.name = name + " cross-section";
+      qin.regions.push_back(std::move(outer));
+    }
     for (std::size_t l = 0; l < loops.size(); ++l) {
       Region r;
-      r.loops.push_back({{static_cast<int>(4 + l), false}});
+      r.loops.push_back({{loop_curve[l], false}});
       for (std::size_t c = 0; c < loops.size(); ++c)
-        if (loops[c].parent == static_cast<int>(l)) r.loops.push_back({{static_cast<int>(4 + c), true}});
+        if (loops[c].parent == static_cast<int>(l)) r.loops.push_back({{loop_curve[c], true}});
       r.label = static_cast<std::int32_t>(1 + l);
       r.name = name + " inside loop " + std::to_string(l);
       const double rr = point_at(ref, plane.t_of_u(loops[l].centroid.x)).x;
@@ -480,8 +752,9 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     bool meshed = false;
     for (double factor : {1.0, 0.8, 1.25, 0.65, 1.5, 0.5, 0.4}) {
       qin = qin0;
-      for (std::size_t c = 4; c < qin.curves.size(); ++c) qin.curves[c].size *= factor;
-      for (std::size_t r = 1; r < qin.regions.size(); ++r) qin.regions[r].size *= factor;
+      for (std::size_t l = 0; l < loops.size(); ++l) qin.curves[loop_curve[l]].size *= factor;
+      for (std::size_t r = 0; r < qin.regions.size(); ++r)
+        if (r > 0 || side_by_side) qin.regions[r].size *= factor;
       if (factor < 1) qin.size *= factor;
       try {
         qm = mesh_quad_regions(qin);
@@ -495,10 +768,16 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   }
   const QuadMesh& tm = qm.mesh;
   const std::size_t N = tm.nodes.size();
-  if (qm.curve_nodes.size() != qin.curves.size() || qm.curve_nodes[0].size() != static_cast<std::size_t>(C + 1) ||
-      qm.curve_nodes[2].size() != static_cast<std::size_t>(C + 1) ||
-      qm.curve_nodes[1].size() != static_cast<std::size_t>(K + 1) ||
-      qm.curve_nodes[3].size() != static_cast<std::size_t>(K + 1))
+  // The four sides' nodes in order (pieces concatenated).
+  if (qm.curve_nodes.size() != qin.curves.size()) throw InternalError(name + ": the quad mesher dropped a curve");
+  std::array<std::vector<std::uint32_t>, 4> side_nodes;
+  for (int c = 0; c < 4; ++c)
+    for (int cv : side_curves[c]) {
+      const auto& ids = qm.curve_nodes[cv];
+      side_nodes[c].insert(side_nodes[c].end(), ids.begin() + (side_nodes[c].empty() ? 0 : 1), ids.end());
+    }
+  if (side_nodes[0].size() != static_cast<std::size_t>(C + 1) || side_nodes[2].size() != static_cast<std::size_t>(C + 1) ||
+      side_nodes[1].size() != static_cast<std::size_t>(K + 1) || side_nodes[3].size() != static_cast<std::size_t>(K + 1))
     throw InternalError(name + ": the quad mesher changed a prescribed boundary count");
 
   // A 3D point on (or next to) the revolution of `poly` -> (U, V).
@@ -518,7 +797,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   std::vector<Vec3> loop_start3(loops.size());
   for (std::size_t l = 0; l < loops.size(); ++l) {
     const FeatureLoop& fl = loops[l];
-    const auto& ids = qm.curve_nodes[4 + l];
+    const auto& ids = qm.curve_nodes[loop_curve[l]];
     double acc0 = 0;
     for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
       // Closest chord of the (U, V) polygon.
@@ -568,34 +847,41 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     partner[j] = static_cast<std::uint32_t>(j);
   }
   for (int q = 0; q <= C; ++q) {
-    const auto a = qm.curve_nodes[0][q];
+    const auto a = side_nodes[0][q];
     int_t[a] = q;
     list_idx[a] = 0;
-    const auto b = qm.curve_nodes[2][q];
+    const auto b = side_nodes[2][q];
     int_t[b] = C - q;
     list_idx[b] = K;
   }
   for (int q = 0; q <= C; ++q) {
-    const auto b = qm.curve_nodes[2][q];
+    const auto b = side_nodes[2][q];
     side1[b] = 1;
-    partner[b] = qm.curve_nodes[0][C - q];
+    partner[b] = side_nodes[0][C - q];
   }
   for (int q = 0; q <= K; ++q) {
-    const auto a = qm.curve_nodes[1][q];
+    const auto a = side_nodes[1][q];
     int_t[a] = C;
     list_idx[a] = q;
-    const auto b = qm.curve_nodes[3][q];
+    const auto b = side_nodes[3][q];
     int_t[b] = 0;
     list_idx[b] = K - q;
   }
   for (int c = 0; c < 4; ++c)
-    for (auto v : qm.curve_nodes[c]) on_boundary[v] = 1;
+    for (auto v : side_nodes[c]) on_boundary[v] = 1;
+  for (int cv : fixed_curves)
+    for (auto v : qm.curve_nodes[cv]) on_boundary[v] = 1;
+  // Nodes on the sub-strip lines (wall ends included) are exactly their layer node.
+  for (int cv : fixed_curves)
+    for (auto v : qm.curve_nodes[cv])
+      for (int i : input.substrip_nodes)
+        if (std::abs(base[v].x - plane.U[i]) <= 1e-9 * (UC - U0)) int_t[v] = i;
   for (std::size_t j = 0; j < N; ++j) {
     if (int_t[j] >= 0) t_tm[j] = int_t[j];
     if (list_idx[j] >= 0) th_tm[j] = theta_unwrapped(j0 + list_idx[j]);
   }
   for (std::size_t l = 0; l < loops.size(); ++l)
-    for (auto v : qm.curve_nodes[4 + l]) on_loop[v] = 1;
+    for (auto v : qm.curve_nodes[loop_curve[l]]) on_loop[v] = 1;
 
   // ---- per layer: feature loops moved onto the layer's own section, interior blended -----
   // Layer k's positions in the plane (only layers where some loop moves get their own).
@@ -708,7 +994,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         if (match) break;
       }
       if (!match) continue;
-      const auto& ids = qm.curve_nodes[4 + l];
+      const auto& ids = qm.curve_nodes[loop_curve[l]];
       // The layer's start: its closest 3D point to the template's start node shifted by the
       // loops' perimeter centroids; nodes at the template's 3D arc-length fractions.
       const double a0 = project_on_polygon3(match->xyz, loop_start3[l] + (match->centroid3 - tl.centroid3));
@@ -823,7 +1109,21 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         ++res.masked_out;
         continue;
       }
-      kept.push_back({b, static_cast<std::uint32_t>(q), hit, cell_of(g, hit)});
+      std::int32_t cell = cell_of(g, hit);
+      if (side_by_side) {  // the segment of this (level, sub-strip) piece, else one of the level
+        double tq = 0;
+        for (int i = 0; i < 4; ++i) tq += t_tm[Q[i]] / 4;
+        const int p = static_cast<int>(std::upper_bound(input.substrip_nodes.begin(), input.substrip_nodes.end(), tq) -
+                                       input.substrip_nodes.begin());
+        const int ns = static_cast<int>(input.substrip_nodes.size()) + 1;
+        const int sub = column.radial_strip ? ns - 1 - p : p;
+        std::int32_t best = -1;
+        for (const ColumnSegment& seg : column.segments)
+          if (seg.level == input.layer_level[b] && seg.component == hit && (best < 0 || seg.substrip == sub))
+            best = seg.cell;
+        if (best >= 0) cell = best;
+      }
+      kept.push_back({b, static_cast<std::uint32_t>(q), hit, cell});
     }
   }
 

@@ -112,6 +112,11 @@ struct ColumnSegment {
   std::int32_t component = -1;  ///< component whose material the segment is (masks refine it)
   std::int32_t cell = -1;       ///< the sector cell of that component in this segment
   std::array<std::vector<EdgeUse>, 4> sides;
+  /// Side-by-side segments (Column::substrip_lines not empty): the level interval (0 = the
+  /// first cap's) and the sub-strip (0 = the sides[3] end's) of this segment; the sides[1] /
+  /// sides[3] runs then lie on the sub-strip's own lines. Stacked columns: level = index, 0.
+  std::int32_t level = -1;
+  std::int32_t substrip = 0;
 };
 
 /// A closed loop of the master sector's cross-section (a hole, a slot wall, a lug outline).
@@ -141,6 +146,16 @@ struct Column {
   bool reflected = false;                ///< a mirror test passed: half a sector plus a reflection
   double mirror_theta_rad = 0;           ///< the mirror plane (when reflected)
   std::string note;                      ///< how it was built (merged footprints, extensions)
+  /// Side-by-side columns: the free-surface / interface lines running along the sweep inside
+  /// the strip (r for axial, z for radial; ascending), which split it into
+  /// substrip_lines.size() + 1 sub-strips. Empty: one strip (segments stacked).
+  std::vector<double> substrip_lines;
+  /// The strip's bounding lines (r axial, z radial) and the level lines from the first cap to
+  /// the last (both caps included): segments are the material (level, sub-strip) pieces of
+  /// that grid; void pieces are swept through, masked out.
+  double strip_lo = 0, strip_hi = 0;
+  bool radial_strip = false;  ///< strip across z (linking sides z = const), else across r
+  std::vector<double> level_lines;
 };
 
 /// The cells sharing one angle list θ_j = phase_rad + 2πj/divisions, j = 0..divisions-1.

@@ -29,6 +29,12 @@ struct ColumnMeshInput {
   double phase_rad = 0;
   double size_abs = 0;              ///< target edge length for the cross-section interior
   bool pattern = true;              ///< false: only the master sector (EMR direct hexes)
+  /// Side-by-side columns (Column::substrip_lines not empty): per layer band its level
+  /// (ColumnSegment::level), and the layer node index of every sub-strip line (ascending; the
+  /// same on every layer). The cross-section then carries these lines as curves from θ0 to
+  /// θ1, and open section curves between two of them (pad walls, slot walls) as curves too.
+  std::vector<std::int32_t> layer_level;
+  std::vector<std::int32_t> substrip_nodes;
 };
 
 struct ColumnMeshResult {
