@@ -7,6 +7,8 @@
 #include "cli.h"
 #include "load_input.h"
 #include "meridian_report.h"
+#include "symhex/core/error.h"
+#include "symhex/decompose/attach_imprints.h"
 #include "symhex/decompose/decompose_assembly.h"
 #include "symhex/io/write_emr.h"
 #include "symhex/meridian/make_meridian_inputs.h"
@@ -44,11 +46,24 @@ int run_decompose(const std::vector<std::string>& argv) {
   const MeridianArrangement m = timings.measure("meridian", [&] {
     return build_meridian_arrangement(input.assembly, cls.axis, make_meridian_inputs(cls));
   });
-  const Emr emr = timings.measure("decompose", [&] {
+  Emr emr = timings.measure("decompose", [&] {
     return decompose_assembly(input.assembly, cls, m, dopt, report_progress);
   });
   std::vector<std::string> names;
   for (const auto& c : input.assembly.components) names.push_back(c.name);
+  // Interface imprints tracked through decomposition (issue 7 item 3): the predicate path's
+  // curves attached to the cells of both sides (emr.json `imprints`). An interpenetration is
+  // `symhex interfaces`'s error; here it only leaves the imprints out, with a warning.
+  timings.measure("imprints", [&] {
+    InterfaceOptions iopt;
+    iopt.method = InterfaceMethod::kPredicates;
+    try {
+      attach_imprints(emr, find_interfaces(input.assembly, cls, m, iopt), names);
+    } catch (const GeometryError& e) {
+      emr.warnings.push_back(std::string("imprints not attached: ") + e.what());
+    }
+    return 0;
+  });
   timings.measure("write", [&] {
     out.write_text("emr.json", emr_json(emr, names));
     write_cells_vtp(out.path_for("cells.vtp"), input.assembly, emr);
