@@ -93,6 +93,37 @@ double region_r_max(const CellGraph& g, std::int32_t r) {
 
 }  // namespace
 
+std::vector<std::int32_t> find_revolve_pieces(const CellGraph& g, const std::vector<char>& revolve,
+                                              const std::vector<std::int32_t>& component_of_region) {
+  const std::size_t n = g.regions.size();
+  std::vector<std::int32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto find = [&](std::int32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<std::vector<std::int32_t>> edge_regions(g.edges.size());
+  for (std::size_t r = 0; r < n; ++r)
+    if (r < revolve.size() && revolve[r])
+      for (const auto& loop : g.regions[r].loops)
+        for (const EdgeUse& u : loop) edge_regions[u.edge].push_back(static_cast<std::int32_t>(r));
+  for (const auto& er : edge_regions)
+    for (std::size_t i = 1; i < er.size(); ++i)
+      if (component_of_region[er[0]] == component_of_region[er[i]]) {
+        const std::int32_t a = find(er[0]), b = find(er[i]);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the root is the piece's first region
+      }
+  std::vector<std::int32_t> piece(n, -1), id_of_root(n, -1);
+  std::int32_t next = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (r >= revolve.size() || !revolve[r]) continue;
+    const std::int32_t root = find(static_cast<std::int32_t>(r));
+    if (id_of_root[root] < 0) id_of_root[root] = next++;
+    piece[r] = id_of_root[root];
+  }
+  return piece;
+}
+
 bool band_contains(const BandPlan& b, const Vec2& p) {
   const double u = coord_u(b, p), v = coord_v(b, p);
   const double u0 = std::min(b.fine_line, b.far_line), u1 = std::max(b.fine_line, b.far_line);
@@ -129,32 +160,75 @@ std::vector<char> find_band_coarse_edges(const CellGraph& g, const std::vector<s
   return out;
 }
 
-std::vector<double> grade_band_rows(const std::vector<std::int32_t>& steps, double fine_edge) {
+namespace {
+
+// Row heights at full grading, fine side first: the fine buffer one fine edge, template row i
+// 1.5 of its own fine edge, the coarse buffer half a coarse edge, each edge measured where the
+// row starts (growth: the relative change of the arc length per unit distance across the band).
+std::vector<double> full_row_heights(const std::vector<std::int32_t>& steps, double fine_edge, double growth) {
   std::vector<double> h;
-  double w = fine_edge;
-  h.push_back(w);  // fine buffer row
+  double w = fine_edge, d = 0;
+  auto push = [&](double factor) {
+    const double dh = factor * w * std::max(0.1, 1 + growth * d);
+    h.push_back(dh);
+    d += dh;
+  };
+  push(1.0);
   for (auto s : steps) {
-    h.push_back(1.5 * w);
+    push(1.5);
     w *= s;
   }
-  h.push_back(0.5 * w);  // coarse buffer row
+  push(0.5);
+  return h;
+}
+
+// Least share of its graded height a buffer row keeps, and of its 1.5 fine edges a template row
+// keeps (1.0 fine edge: min SJ about 0.59 flat, docs/transitions.md) when the band is thinner.
+constexpr double kBufferFloor = 0.35;
+constexpr double kTemplateFloor = 1.0 / 1.5;
+
+}  // namespace
+
+std::vector<double> grade_band_rows(const std::vector<std::int32_t>& steps, double fine_edge, double thickness,
+                                    double growth) {
+  std::vector<double> h = full_row_heights(steps, fine_edge, growth);
   const double total = std::accumulate(h.begin(), h.end(), 0.0);
+  if (thickness > 0 && thickness < total) {
+    // Buffer rows (plain structured rows, near 1 at any height) give way first, then the
+    // templates, whose quality falls with their height against their fine edge.
+    const double B = h.front() + h.back(), S = total - B;
+    double a = 1, b = (thickness - S) / B;
+    if (b < kBufferFloor) {
+      b = kBufferFloor;
+      a = (thickness - b * B) / S;
+      if (a < kTemplateFloor) {
+        const double shrink = thickness / (kTemplateFloor * S + kBufferFloor * B);
+        a = kTemplateFloor * shrink;
+        b = kBufferFloor * shrink;
+      }
+    }
+    h.front() *= b;
+    h.back() *= b;
+    for (std::size_t i = 1; i + 1 < h.size(); ++i) h[i] *= a;
+  }
+  const double sum = std::accumulate(h.begin(), h.end(), 0.0);
   std::vector<double> f{0.0};
   double acc = 0;
-  for (std::size_t i = 0; i + 1 < h.size(); ++i) f.push_back((acc += h[i]) / total);
+  for (std::size_t i = 0; i + 1 < h.size(); ++i) f.push_back((acc += h[i]) / sum);
   f.push_back(1.0);
   return f;
 }
 
-double find_min_band_scale(const std::vector<std::int32_t>& steps) { return steps.size() <= 1 ? 0.5 : 0.75; }
+double measure_min_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge, double growth) {
+  const std::vector<double> h = full_row_heights(steps, fine_edge, growth);
+  const double total = std::accumulate(h.begin(), h.end(), 0.0);
+  const double B = h.front() + h.back();
+  return kTemplateFloor * (total - B) + kBufferFloor * B;
+}
 
-double measure_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge) {
-  double t = fine_edge, w = fine_edge;
-  for (auto s : steps) {
-    t += 1.5 * w;
-    w *= s;
-  }
-  return t + 0.5 * w;
+double measure_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge, double growth) {
+  const std::vector<double> h = full_row_heights(steps, fine_edge, growth);
+  return std::accumulate(h.begin(), h.end(), 0.0);
 }
 
 std::vector<BandPlan> plan_transition_bands(const Emr& emr, double H, double tol, std::vector<std::string>& warnings) {
@@ -174,24 +248,22 @@ std::vector<BandPlan> plan_transition_bands(const Emr& emr, double H, double tol
     }
     const bool across_z = col.sweep == SweepKind::kRadial;
     // Linking lines and the column's extent along them.
-    double line[2] = {0, 0}, ext_lo = 1e300, ext_hi = -1e300;
-    int nline[2] = {0, 0};
+    // Linking lines: the outermost linking-side lines of all segments (side-by-side segments
+    // have linking sides inside the strip too, between their sub-strips).
+    double lmin = 1e300, lmax = -1e300, ext_lo = 1e300, ext_hi = -1e300;
     for (const auto& s : col.segments) {
       for (int k : {1, 3})
         for (const EdgeUse& use : s.sides[k])
           for (const Vec2& p : edge_use_points(g, use)) {
-            line[k / 2] += across_z ? p.y : p.x;
-            ++nline[k / 2];
+            lmin = std::min(lmin, across_z ? p.y : p.x);
+            lmax = std::max(lmax, across_z ? p.y : p.x);
           }
       for (const Vec2& p : loop_points(g, g.regions[s.region].loops[0])) {
         ext_lo = std::min(ext_lo, across_z ? p.x : p.y);
         ext_hi = std::max(ext_hi, across_z ? p.x : p.y);
       }
     }
-    if (!nline[0] || !nline[1]) continue;
-    line[0] /= nline[0];
-    line[1] /= nline[1];
-    const double lmin = std::min(line[0], line[1]), lmax = std::max(line[0], line[1]);
+    if (!(lmin < lmax)) continue;
     const int M = grp.divisions;
     for (int side = 0; side < 2; ++side) {
       const double c0 = side == 0 ? lmin : lmax;
@@ -237,20 +309,21 @@ std::vector<BandPlan> plan_transition_bands(const Emr& emr, double H, double tol
       const double r_beyond = (!across_z && dir < 0) ? c0 : r_region_max;
       int q = 1;
       std::vector<std::int32_t> steps;
-      double T_full = 0, w0 = 0;
+      double T_full = 0, w0 = 0, growth = 0;
       {
         const double r_fine = across_z ? beside.back().v1 : c0;
         w0 = kTwoPi * r_fine / M;
+        growth = across_z ? 0.0 : dir / r_fine;
         // Inner bands: the material beyond ends nearer the axis; one refinement of the estimate.
         int target = size_count(r_beyond, H);
         q = choose_ratio(M, target, 1);
         if (q > 1 && !across_z && dir < 0) {
-          const double t = measure_band_thickness(plan_transition_steps(M, M / q), w0);
+          const double t = measure_band_thickness(plan_transition_steps(M, M / q), w0, growth);
           q = choose_ratio(M, size_count(std::max(c0 - t, 0.0), H), 1);
         }
         if (q == 1) continue;  // the size-based count is not coarser than M_fine: stays fine
         steps = plan_transition_steps(M, M / q);
-        T_full = measure_band_thickness(steps, w0);
+        T_full = measure_band_thickness(steps, w0, growth);
       }
       std::ostringstream why;
       why << "coarse intent: no transition band beside " << cname << " at " << where << " (" << M << " -> " << M / q
@@ -287,7 +360,7 @@ std::vector<BandPlan> plan_transition_bands(const Emr& emr, double H, double tol
       }
       const double available = room - 0.5 * H;  // leave some revolve material beyond the band
       const double scale = std::min(1.0, available / T_full);
-      if (!(scale >= find_min_band_scale(steps))) {
+      if (!(available >= measure_min_band_thickness(steps, w0, growth))) {
         why << "no room (" << fmt(std::max(room, 0.0)) << " before " << (stop.empty() ? "the reach" : stop)
             << "); its group stays fine";
         warnings.push_back(why.str());
@@ -490,7 +563,10 @@ std::vector<std::int32_t> finish_transition_bands(Emr& emr, const std::vector<Ba
       for (const auto& tb : out[o])
         for (const EdgeUse& u : tb.sides[0])
           for (const Vec2& p : edge_use_points(g, u)) r_fine = std::max(r_fine, p.x);
-      const auto fractions = grade_band_rows(steps, kTwoPi * r_fine / fg.divisions);
+      const BandPlan& P = bands[o];
+      const double growth = P.across_z ? 0.0 : (P.far_line > P.fine_line ? 1.0 : -1.0) / r_fine;
+      const auto fractions =
+          grade_band_rows(steps, kTwoPi * r_fine / fg.divisions, std::abs(P.far_line - P.fine_line), growth);
       for (auto& tb : out[o]) {
         tb.fine_divisions = fg.divisions;
         tb.coarse_divisions = mc;

@@ -42,6 +42,14 @@ void append_band_cuts(const std::vector<BandPlan>& bands, std::vector<CutSegment
 std::vector<char> find_band_coarse_edges(const CellGraph& graph, const std::vector<std::int32_t>& band_of_region,
                                          const std::vector<BandPlan>& bands, double tol_abs);
 
+/// Coarse intent, passes with bands: per region of the cell graph, the connected piece of its
+/// component's revolve material it belongs to (regions with `revolve[r]` joined through shared
+/// edges when they are of one component), numbered from 0 in region order; -1 for the others.
+/// Each piece becomes its own revolve cell, so the material beyond a band can join a coarse
+/// group while another piece of the same component, beside a column without a band, stays fine.
+std::vector<std::int32_t> find_revolve_pieces(const CellGraph& graph, const std::vector<char>& revolve,
+                                              const std::vector<std::int32_t>& component_of_region);
+
 /// Bands proposed from a first-pass (band-free) EMR of the coarse intent: next to every
 /// axial or radial column of a group whose divisions exceed the size-based count of the
 /// revolve material beside the column. Where a band cannot be placed the reason is added
@@ -63,18 +71,22 @@ std::vector<std::int32_t> finish_transition_bands(Emr& emr, const std::vector<Ba
 Emr insert_transition_bands(Emr first_pass, const std::function<Emr(const std::vector<BandPlan>&)>& pass,
                             double tol_abs);
 
-/// Row boundaries of a band across its thickness (0 at the fine side .. 1 at the coarse side):
-/// one buffer row of one fine edge, template rows of 1.5 of their own fine edge, a coarse
-/// buffer row of half a coarse edge (docs/transitions.md: the templates want rows about 1.5
-/// fine edges high). `fine_edge` is the arc length of one fine division at the band.
-std::vector<double> grade_band_rows(const std::vector<std::int32_t>& steps, double fine_edge);
+/// Row boundaries of a band across its thickness (0 at the fine side .. 1 at the coarse side).
+/// At full grading: one buffer row of one fine edge, template rows of 1.5 of their own fine
+/// edge, a coarse buffer row of half a coarse edge (docs/transitions.md: the templates want rows
+/// about 1.5 fine edges high), each edge measured where its row starts: `fine_edge` is the arc
+/// length of one fine division at the fine side, `growth` its relative change per unit distance
+/// across the band (±1/r_fine for a band across r, outward +, 0 across z). When `thickness`
+/// (> 0) is less than the graded thickness, the buffer rows give way first (down to 0.35 of
+/// their height), then the template rows (down to one fine edge), then all rows alike.
+std::vector<double> grade_band_rows(const std::vector<std::int32_t>& steps, double fine_edge, double thickness = 0,
+                                    double growth = 0);
 
-/// The least fraction of the graded thickness a band may be shrunk to when room is short:
-/// 0.5 with one template row, 0.75 with more (measured: 60 -> 10 at r 30 has min SJ 0.287 at
-/// 0.5, tests/sweep/test_transition_band.cpp).
-double find_min_band_scale(const std::vector<std::int32_t>& steps);
+/// Thickness of the graded band: the sum of the rows of grade_band_rows at full grading.
+double measure_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge, double growth = 0);
 
-/// Thickness of the graded band: the sum of the rows of grade_band_rows.
-double measure_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge);
+/// The least thickness a band may be shrunk to when room is short: template rows one fine edge
+/// high (min SJ about 0.59 flat), buffer rows 0.35 of their graded height.
+double measure_min_band_thickness(const std::vector<std::int32_t>& steps, double fine_edge, double growth = 0);
 
 }  // namespace symhex::detail
