@@ -5,13 +5,13 @@
 #include <optional>
 
 #include "cli.h"
+#include "front_stages.h"
 #include "load_input.h"
 #include "meridian_report.h"
 #include "symhex/core/error.h"
 #include "symhex/decompose/attach_imprints.h"
 #include "symhex/decompose/decompose_assembly.h"
 #include "symhex/io/write_emr.h"
-#include "symhex/meridian/make_meridian_inputs.h"
 
 namespace symhex::cli {
 namespace {
@@ -26,9 +26,7 @@ int run_decompose(const std::vector<std::string>& argv) {
   const std::string intent = args.value("intent", "fine");
   if (intent != "fine" && intent != "coarse") throw UsageError("--intent '" + intent + "': expected fine or coarse");
   if (args.flags.count("all-solid") && intent != "fine") throw UsageError("--all-solid is an EMR of the fine intent");
-  std::optional<Axis> axis;
-  if (axis_given(args)) axis = axis_from_args(args);
-  const ClassifyOptions classify_options = classify_options_from_args(args);
+  const FrontOptions front_options = front_options_from_args(args);
   DecomposeOptions dopt;
   dopt.intent = intent == "coarse" ? SimulationIntent::kCoarse : SimulationIntent::kFine;
   dopt.variant = args.flags.count("all-solid") ? EmrVariant::kAllSolid : EmrVariant::kMixedDimensional;
@@ -39,13 +37,10 @@ int run_decompose(const std::vector<std::string>& argv) {
   Timings timings;
   Progress progress(args.flags.count("quiet") > 0);
   auto report_progress = [&](const std::string& s, double f) { progress(s, f); };
-  LoadedInput input = timings.measure("read", [&] { return load_input(args); });
-  const ClassifyResult cls = timings.measure("classify", [&] {
-    return classify_assembly(input.assembly, axis, classify_options, report_progress);
-  });
-  const MeridianArrangement m = timings.measure("meridian", [&] {
-    return build_meridian_arrangement(input.assembly, cls.axis, make_meridian_inputs(cls));
-  });
+  const FrontStages front = run_front_stages(args, front_options, timings, progress);
+  const LoadedInput& input = front.input;
+  const ClassifyResult& cls = front.classification;
+  const MeridianArrangement& m = front.meridian;
   Emr emr = timings.measure("decompose", [&] {
     return decompose_assembly(input.assembly, cls, m, dopt, report_progress);
   });

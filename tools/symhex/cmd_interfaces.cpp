@@ -5,11 +5,11 @@
 #include <optional>
 
 #include "cli.h"
+#include "front_stages.h"
 #include "load_input.h"
 #include "meridian_report.h"
 #include "symhex/interfaces/find_interfaces.h"
 #include "symhex/io/write_meridian_svg.h"
-#include "symhex/meridian/make_meridian_inputs.h"
 
 namespace symhex::cli {
 namespace {
@@ -21,9 +21,7 @@ int run_interfaces(const std::vector<std::string>& argv) {
   spec.min_positional = 1;
   add_input_options(spec);
   const Args args = parse_args(argv, spec, "interfaces");
-  std::optional<Axis> axis;
-  if (axis_given(args)) axis = axis_from_args(args);
-  const ClassifyOptions classify_options = classify_options_from_args(args);
+  const FrontOptions front_options = front_options_from_args(args);
   InterfaceOptions interface_options;
   const std::string method = args.value("method", "nef");
   if (method == "nef") interface_options.method = InterfaceMethod::kNef;
@@ -32,13 +30,10 @@ int run_interfaces(const std::vector<std::string>& argv) {
   OutputDir out(args.value("out"), args.positional);
   Timings timings;
   Progress progress(args.flags.count("quiet") > 0);
-  LoadedInput input = timings.measure("read", [&] { return load_input(args); });
-  const ClassifyResult cls = timings.measure("classify", [&] {
-    return classify_assembly(input.assembly, axis, classify_options, [&](const std::string& s, double f) { progress(s, f); });
-  });
-  const MeridianArrangement m = timings.measure("meridian", [&] {
-    return build_meridian_arrangement(input.assembly, cls.axis, make_meridian_inputs(cls));
-  });
+  const FrontStages front = run_front_stages(args, front_options, timings, progress);
+  const LoadedInput& input = front.input;
+  const ClassifyResult& cls = front.classification;
+  const MeridianArrangement& m = front.meridian;
   const InterfaceResult found = timings.measure("interfaces", [&] {
     return find_interfaces(input.assembly, cls, m, interface_options);
   });

@@ -11,13 +11,13 @@
 #include <sstream>
 
 #include "cli.h"
+#include "front_stages.h"
 #include "load_input.h"
 #include "meridian_report.h"
 #include "symhex/check/check_hex_mesh.h"
 #include "symhex/decompose/decompose_assembly.h"
 #include "symhex/io/write_hex_mesh.h"
 #include "symhex/io/write_meridian_svg.h"
-#include "symhex/meridian/make_meridian_inputs.h"
 #include "symhex/sweep/mesh_emr.h"
 
 namespace symhex::cli {
@@ -99,9 +99,7 @@ int run_mesh(const std::vector<std::string>& argv) {
   const std::string intent = args.value("intent", "fine");
   if (intent != "fine" && intent != "coarse") throw UsageError("--intent '" + intent + "': expected fine or coarse");
   const std::vector<std::string> formats = parse_formats(args.value("format", "vtu"));
-  std::optional<Axis> axis;
-  if (axis_given(args)) axis = axis_from_args(args);
-  const ClassifyOptions classify_options = classify_options_from_args(args);
+  const FrontOptions front_options = front_options_from_args(args);
   const double size = args.positive_number("size", 0.0);
   const int angle_divisions = args.positive_integer("angle-divisions", 0);
   if (angle_divisions % 4 != 0) throw UsageError("--angle-divisions must be a multiple of 4");
@@ -113,13 +111,10 @@ int run_mesh(const std::vector<std::string>& argv) {
   Timings timings;
   Progress progress(args.flags.count("quiet") > 0);
   auto report_progress = [&](const std::string& s, double f) { progress(s, f); };
-  LoadedInput input = timings.measure("read", [&] { return load_input(args); });
-  const ClassifyResult cls = timings.measure("classify", [&] {
-    return classify_assembly(input.assembly, axis, classify_options, report_progress);
-  });
-  const MeridianArrangement m = timings.measure("meridian", [&] {
-    return build_meridian_arrangement(input.assembly, cls.axis, make_meridian_inputs(cls));
-  });
+  const FrontStages front = run_front_stages(args, front_options, timings, progress);
+  const LoadedInput& input = front.input;
+  const ClassifyResult& cls = front.classification;
+  const MeridianArrangement& m = front.meridian;
 
   HexMesh mesh_storage;
   const HexMesh* mesh = nullptr;
