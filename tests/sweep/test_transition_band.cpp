@@ -412,24 +412,31 @@ TEST_CASE("transition band: 0 or 2 buffer rows, and a band without templates", "
   CHECK(check_hex_mesh(r.mesh).ok());
 }
 
-// The decomposition grades a band by detail::grade_band_rows (rows against the fine edge at
-// the fine side) and may shrink it (to find_min_band_scale) when room is short: the band
-// meshes above 0.3 for the cases the bundled models make (hub_casing 90 -> 30 beside the C10
-// pads at r = 40 inward and r = 50 outward, engine5 60 -> 20 at r = 80 inward), at full and least scale.
-TEST_CASE("transition band graded as the decomposition grades it, full and half thickness", "[sweep]") {
+// The decomposition grades a band by detail::grade_band_rows (rows against the fine edge where
+// each row starts) and may shrink it (down to measure_min_band_thickness; buffer rows give way
+// first) when room is short: the band meshes above 0.3 with >= 95 % of hexes >= 0.5 for the cases
+// the bundled models make (hub_casing 90 -> 30 beside the C10 pads at r = 40 inward and r = 50
+// outward, engine5 60 -> 20 at r = 80 inward), at full, 0.55 (hub_casing's casing) and least
+// thickness.
+TEST_CASE("transition band graded as the decomposition grades it, full and least thickness", "[sweep]") {
   struct Case { int m_fine, m_coarse; double r_fine; bool outward; };
   for (const Case& k : {Case{90, 30, 40, false}, Case{90, 30, 50, true}, Case{60, 20, 80, false}, Case{84, 42, 110, false},
-                        Case{60, 10, 30, true}})
-    for (double scale : {1.0, 0.0}) {
-      if (scale == 0.0) scale = detail::find_min_band_scale(plan_transition_steps(k.m_fine, k.m_coarse));
-      INFO(k.m_fine << " -> " << k.m_coarse << " at r " << k.r_fine << (k.outward ? " outward" : " inward") << ", scale " << scale);
+                        Case{60, 10, 30, true}, Case{72, 8, 20, true}, Case{96, 12, 25, true}})
+    for (int which = 0; which < 3; ++which) {
       TransitionMeshInput in;
       in.steps = plan_transition_steps(k.m_fine, k.m_coarse);
       in.fine_divisions = k.m_fine;
       in.buffer_rows = 1;
       const double w0 = 2 * M_PI * k.r_fine / k.m_fine;
-      const auto f = detail::grade_band_rows(in.steps, w0);
-      const double T = scale * detail::measure_band_thickness(in.steps, w0);
+      const double growth = (k.outward ? 1.0 : -1.0) / k.r_fine;
+      const double full = detail::measure_band_thickness(in.steps, w0, growth);
+      const double least = detail::measure_min_band_thickness(in.steps, w0, growth);
+      CHECK(least < full);
+      const double T = which == 0 ? full : which == 1 ? std::max(least, 0.55 * full) : least;
+      INFO(k.m_fine << " -> " << k.m_coarse << " at r " << k.r_fine << (k.outward ? " outward" : " inward") << ", thickness "
+                    << T << " of " << full);
+      const auto f = detail::grade_band_rows(in.steps, w0, T, growth);
+      REQUIRE(f.size() == in.steps.size() + 3);
       const int lines = 4;
       for (int l = 0; l < lines; ++l) {
         std::vector<Vec2> line;
@@ -438,9 +445,14 @@ TEST_CASE("transition band graded as the decomposition grades it, full and half 
       }
       const TransitionMeshResult r = mesh_transition_band(Axis{}, in);
       const CheckResult c = check_hex_mesh(r.mesh);
-      report("graded " + std::to_string(k.m_fine) + "->" + std::to_string(k.m_coarse) + " scale " + std::to_string(scale), r, c);
+      report("graded " + std::to_string(k.m_fine) + "->" + std::to_string(k.m_coarse) + " thickness " + std::to_string(T / full),
+             r, c);
       require_conformal(c);
       CHECK(c.min_scaled_jacobian >= 0.3);
+      // Template rows at least one fine edge high: their hexes >= 0.5, except against the
+      // curvature limit (docs/transitions.md): few coarse divisions outside want taller rows
+      // than the least thickness gives (60 -> 10 outward at r 30: 0.85 >= 0.5 at the least).
+      if (k.m_coarse >= (which == 2 ? 20 : 10)) CHECK(r.share_scaled_jacobian_ge_0_5 >= 0.95);
     }
 }
 
