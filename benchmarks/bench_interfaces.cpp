@@ -8,7 +8,8 @@
 // CSV on stdout: case,triangles,contact_triangles,method,seconds,cpu_seconds,peak_mb,baseline_mb,extra_mb,area,note
 // (cpu_seconds: the child's user + system time over the method, getrusage: less sensitive to
 // the load of a shared machine than the wall-clock seconds)
-// Usage: bench_interfaces [--quick]   (--quick: the 1e4 case and engine5 only)
+// Usage: bench_interfaces [--quick | --profile lugs_1e4|lugs_5e4|lugs_2e5]   (--quick: the 1e4 case and
+// engine5 only; --profile: the predicate stage of one case in this process, for perf)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
@@ -208,6 +209,22 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
+  // --profile CASE: only the predicate stage of one lug case, in this process (for perf).
+  if (argc > 2 && std::string(argv[1]) == "--profile") {
+    const std::string c = argv[2];
+    const auto comps = c == "lugs_2e5" ? lug_contact(720, 92) : c == "lugs_1e4" ? lug_contact(180, 18) : lug_contact(360, 46);
+    Assembly a;
+    a.components = comps;
+    const ClassifyResult cls = classify_assembly(a, Axis{});
+    const MeridianArrangement arr = build_meridian_arrangement(a, cls.axis, make_meridian_inputs(cls));
+    InterfaceOptions po;
+    po.method = InterfaceMethod::kPredicates;
+    const double c0 = cpu_now();
+    const InterfaceResult r = find_interfaces(a, cls, arr, po);
+    std::printf("%s: predicate stage %.4f cpu s, %lld contact triangles\n", c.c_str(), cpu_now() - c0,
+                static_cast<long long>(r.contact_triangles));
+    return 0;
+  }
   std::printf("case,triangles,contact_triangles,method,seconds,cpu_seconds,peak_mb,baseline_mb,extra_mb,area,note\n");
   bench_case("engine5", m::build_example("engine5.obj"));
   bench_case("lugs_1e4", lug_contact(180, 18));

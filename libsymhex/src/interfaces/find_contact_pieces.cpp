@@ -109,12 +109,29 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     return on;
   };
   std::vector<std::pair<std::size_t, std::size_t>> order;
+  // Per candidate, once: corners and unit normal (each triangle meets many boxes).
+  struct Tri {
+    std::array<Vec3, 3> p;
+    Vec3 n;
+    bool degenerate = false;
+  };
+  auto prepare = [](const ContactSide& s) {
+    std::vector<Tri> out(s.triangles.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i].p = corners(*s.mesh, s.triangles[i]);
+      const Vec3 raw = cross(out[i].p[1] - out[i].p[0], out[i].p[2] - out[i].p[0]);
+      out[i].degenerate = squared_norm(raw) == 0;
+      if (!out[i].degenerate) out[i].n = normalized(raw);
+    }
+    return out;
+  };
+  const std::vector<Tri> tris_a = prepare(a), tris_b = prepare(b);
   auto test_pair = [&](std::size_t ia, std::size_t ib) {
     const std::int32_t ta = a.triangles[ia], tb = b.triangles[ib];
-    const auto pa = corners(*a.mesh, ta), pb = corners(*b.mesh, tb);
-    const Vec3 na_raw = cross(pa[1] - pa[0], pa[2] - pa[0]), nb_raw = cross(pb[1] - pb[0], pb[2] - pb[0]);
-    if (squared_norm(na_raw) == 0 || squared_norm(nb_raw) == 0) return;
-    const Vec3 na = normalized(na_raw), nb = normalized(nb_raw);
+    if (tris_a[ia].degenerate || tris_b[ib].degenerate) return;
+    const auto& pa = tris_a[ia].p;
+    const auto& pb = tris_b[ib].p;
+    const Vec3 na = tris_a[ia].n, nb = tris_b[ib].n;
     const double d = dot(na, nb);
     const double ntol =
         std::clamp(0.5 * (facet_angle(a, ia) + facet_angle(b, ib)), params.min_normal_rad, params.max_normal_rad);
