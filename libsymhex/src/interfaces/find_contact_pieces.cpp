@@ -114,14 +114,17 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     std::array<Vec3, 3> p;
     Vec3 n;
     bool degenerate = false;
+    double sagitta = 0, angle = 0;
   };
-  auto prepare = [](const ContactSide& s) {
+  auto prepare = [&](const ContactSide& s) {
     std::vector<Tri> out(s.triangles.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
       out[i].p = corners(*s.mesh, s.triangles[i]);
       const Vec3 raw = cross(out[i].p[1] - out[i].p[0], out[i].p[2] - out[i].p[0]);
       out[i].degenerate = squared_norm(raw) == 0;
       if (!out[i].degenerate) out[i].n = normalized(raw);
+      out[i].sagitta = sagitta(s, i);
+      out[i].angle = facet_angle(s, i);
     }
     return out;
   };
@@ -134,8 +137,8 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
     const Vec3 na = tris_a[ia].n, nb = tris_b[ib].n;
     const double d = dot(na, nb);
     const double ntol =
-        std::clamp(0.5 * (facet_angle(a, ia) + facet_angle(b, ib)), params.min_normal_rad, params.max_normal_rad);
-    const double tol = params.contact_abs + sagitta(a, ia) + sagitta(b, ib);
+        std::clamp(0.5 * (tris_a[ia].angle + tris_b[ib].angle), params.min_normal_rad, params.max_normal_rad);
+    const double tol = params.contact_abs + tris_a[ia].sagitta + tris_b[ib].sagitta;
     // Pairs that are no contact are left to find_crossings (interpenetration, whole meshes).
     if (d >= 0 || std::acos(std::clamp(-d, -1.0, 1.0)) > ntol) return;
     Frame2 f;
