@@ -207,3 +207,24 @@ TEST_CASE("emr.json carries the attached imprints", "[interfaces][imprints]") {
     }
   }
 }
+
+TEST_CASE("symhex decompose attaches the imprints in emr.json", "[interfaces][imprints][cli]") {
+  const auto dir = test::fresh_dir("decompose_imprints");
+  const auto res = test::run_symhex(
+      {"decompose", test::bundled_example("hub_casing.obj").string(), "--out", dir.string(), "--quiet"});
+  INFO(res.err);
+  REQUIRE(res.exit_code == 0);
+  const auto emr = nlohmann::json::parse(test::read_text(dir / "emr.json"));
+  REQUIRE(emr.contains("imprints"));
+  REQUIRE(!emr["imprints"].empty());
+  std::set<int> components;
+  for (const auto& i : emr["imprints"]) {
+    CHECK(i["in_sector"].get<bool>());
+    CHECK(i["order"].get<int>() == 10);
+    CHECK(!i["curves"].empty());
+    components.insert(i["component"].get<int>());
+  }
+  CHECK(components.size() == 2);  // hub and casing
+  const auto report = nlohmann::json::parse(test::read_text(dir / "report.json"));
+  CHECK(report["timings"].contains("imprints"));
+}
