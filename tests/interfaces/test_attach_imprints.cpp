@@ -2,6 +2,7 @@
 // interface's boundary curves on the EMR cells of both sides, and emr.json carries them.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -227,4 +228,31 @@ TEST_CASE("symhex decompose attaches the imprints in emr.json", "[interfaces][im
   CHECK(components.size() == 2);  // hub and casing
   const auto report = nlohmann::json::parse(test::read_text(dir / "report.json"));
   CHECK(report["timings"].contains("imprints"));
+}
+
+// "Tracked through decomposition" for the mesher: the hex mesh's quads shared by hub and casing
+// hexes cover the pads' contact (its area is already the whole turn: area × order).
+TEST_CASE("hub_casing mesh: the interface quads between hub and casing cover the imprinted area", "[interfaces][imprints][cli]") {
+  const auto dir = test::fresh_dir("mesh_imprints");
+  const auto ires = test::run_symhex(
+      {"interfaces", test::bundled_example("hub_casing.obj").string(), "--out", (dir / "i").string(), "--quiet"});
+  REQUIRE(ires.exit_code == 0);
+  const auto report = nlohmann::json::parse(test::read_text(dir / "i" / "report.json"));
+  double area = 0;
+  for (const auto& i : report["interfaces"])
+    if (i["order"].get<int>() == 10) area += i["area"].get<double>();
+  REQUIRE(area > 0);
+  const auto mres = test::run_symhex({"mesh", test::bundled_example("hub_casing.obj").string(), "--out",
+                                      (dir / "m").string(), "--quiet", "--no-check"});
+  INFO(mres.err);
+  REQUIRE(mres.exit_code == 0);
+  const auto py = test::run_python((test::source_dir() / "tests/interfaces/interface_quads.py").string(),
+                                   {(dir / "m" / "mesh.vtu").string()});
+  INFO(py.err);
+  REQUIRE(py.exit_code == 0);
+  int quads = 0;
+  double quad_area = 0;
+  REQUIRE(std::sscanf(py.out.c_str(), "%d %lf", &quads, &quad_area) == 2);
+  CHECK(quads > 0);
+  CHECK(std::fabs(quad_area - area) <= 0.02 * area);
 }
