@@ -9,6 +9,7 @@
 
 #include "decompose/decompose_detail.h"
 #include "decompose/plan_transition_bands.h"
+#include "support/decompose_run.h"
 #include "support/test_support.h"
 #include "symhex/classify/classify_assembly.h"
 #include "symhex/decompose/decompose_assembly.h"
@@ -20,24 +21,12 @@ using namespace symhex;
 
 namespace {
 
-struct Run {
-  Assembly assembly;
-  ClassifyResult cls;
-  MeridianArrangement arr;
-  Emr fine, coarse;
-};
+using Run = test::DecomposeRun;
 
 Run decompose_both(const std::string& path, double size = 0) {
-  Run r;
-  r.assembly = read_assembly({path});
-  r.cls = classify_assembly(r.assembly, Axis{}, {}, {});
-  r.arr = build_meridian_arrangement(r.assembly, r.cls.axis, make_meridian_inputs(r.cls));
   DecomposeOptions o;
   o.size_abs = size;
-  r.fine = decompose_assembly(r.assembly, r.cls, r.arr, o);
-  o.intent = SimulationIntent::kCoarse;
-  r.coarse = decompose_assembly(r.assembly, r.cls, r.arr, o);
-  return r;
+  return test::run_decompose_file(path, o);
 }
 
 int size_count(double r_max, double H) { return std::max(8, 4 * static_cast<int>(std::ceil(2 * M_PI * r_max / H / 4.0))); }
@@ -155,6 +144,25 @@ TEST_CASE("grade_band_rows: fine buffer, template rows 1.5 of their fine edge, h
   CHECK(f[4] == 1.0);
   CHECK(detail::measure_band_thickness({2, 3}, 1.0) == Approx(8.5));
   CHECK(detail::measure_band_thickness({}, 2.0) == Approx(3.0));
+  // Thinner than graded: the buffer rows give way first (down to 0.35), the templates keep 1.5.
+  // Buffers 1 + 3 = 4, templates 4.5: at 4.5 + 0.35 * 4 = 5.9 the templates are whole.
+  const auto g = detail::grade_band_rows({2, 3}, 1.0, 5.9);
+  REQUIRE(g.size() == 5);
+  CHECK(g[1] * 5.9 == Approx(0.35));
+  CHECK((g[2] - g[1]) * 5.9 == Approx(1.5));
+  CHECK((g[3] - g[2]) * 5.9 == Approx(3.0));
+  CHECK((1 - g[3]) * 5.9 == Approx(1.05));
+  // Then the templates, to one fine edge: 3 + 1.4 = 4.4 is the least thickness.
+  CHECK(detail::measure_min_band_thickness({2, 3}, 1.0) == Approx(4.4));
+  const auto m = detail::grade_band_rows({2, 3}, 1.0, 4.4);
+  CHECK((m[2] - m[1]) * 4.4 == Approx(1.0));
+  CHECK((m[3] - m[2]) * 4.4 == Approx(2.0));
+  // Growth: across r outward the fine edge grows with the radius, so rows are taller.
+  const double r0 = 10;
+  const auto o = detail::grade_band_rows({3}, 1.0, 0, 1 / r0);
+  const double T = detail::measure_band_thickness({3}, 1.0, 1 / r0);
+  CHECK(o[1] * T == Approx(1.0));
+  CHECK((o[2] - o[1]) * T == Approx(1.5 * 1.1));
 }
 
 TEST_CASE("fine intent never makes a transition band", "[decompose]") {
@@ -171,18 +179,23 @@ TEST_CASE("coarse intent, hub_casing: bands beside the C10 pads in the hub and t
   const Emr& e = r.coarse;
   INFO([&] { std::string s; for (const auto& w : e.warnings) s += w + "\n"; return s; }());
   check_bands(e);
-  REQUIRE(e.transitions.size() == 2);
+  REQUIRE(!e.transitions.empty());
+  REQUIRE(e.transitions.size() <= 2);
   std::set<std::int32_t> comps;
   for (const auto& t : e.transitions) {
     comps.insert(e.cells[t.cell].component);
     CHECK(t.fine_divisions == r.fine.groups.at(0).divisions);
     CHECK(t.coarse_divisions < t.fine_divisions);
   }
-  CHECK(comps == std::set<std::int32_t>{0, 1});  // one band in the hub, one in the casing
-  // Same material, same cells' total; the fine intent's single group is split in three.
+  // One band in the hub; one in the casing when the column leaves room for it there (with the
+  // pad column of side-by-side segments reaching r 52.15 it does not: said in a warning).
+  CHECK(comps.count(0) == 1);
+  if (comps.count(1) == 0) CHECK(has_warning(e, "no room"));
+  // Same material, same cells' total; the fine intent's single group is split, one coarse
+  // group per band.
   CHECK(total_volume(e) == Approx(total_volume(r.fine)).epsilon(1e-9));
   CHECK(r.fine.groups.size() == 1);
-  CHECK(e.groups.size() == 3);
+  CHECK(e.groups.size() == 1 + e.transitions.size());
   CHECK(e.volume_fractions.transition > 0.05);
   CHECK(e.volume_fractions.cyclic == Approx(r.fine.volume_fractions.cyclic).epsilon(1e-6));
 }
@@ -220,10 +233,23 @@ TEST_CASE("coarse intent, C10/C4 discs: the merged C2 column needs no band", "[d
   CHECK(total_volume(e) == Approx(total_volume(r.fine)).epsilon(1e-9));
 }
 
-TEST_CASE("coarse intent, flange: M_fine equal to the size-based count needs no band", "[decompose][coarse]") {
+// The bolt-hole column's outer side needs no band (M_fine = 88 is the rim's size-based count);
+// the hub inside the bolt circle needs fewer, and with one revolve cell per connected piece it
+// gets a band (88 -> 44) while the rim, a piece of the same component, stays fine.
+TEST_CASE("coarse intent, flange: a band inside the bolt circle, the rim stays fine", "[decompose][coarse]") {
   const Run r = decompose_both(test::bundled_example("flange.obj").string());
-  CHECK(r.coarse.transitions.empty());
-  CHECK(r.coarse.groups.at(0).divisions == r.fine.groups.at(0).divisions);
+  INFO([&] { std::string t; for (const auto& w : r.coarse.warnings) t += w + "\n"; return t; }());
+  check_bands(r.coarse);
+  REQUIRE(r.coarse.transitions.size() == 1);
+  const TransitionBand& t = r.coarse.transitions[0];
+  CHECK(t.fine_divisions == r.fine.groups.at(0).divisions);
+  CHECK(r.coarse.groups.at(t.fine_group).divisions == r.fine.groups.at(0).divisions);
+  CHECK(t.coarse_divisions < t.fine_divisions);
+  // The component's revolve material is two cells: the hub piece (coarse) and the rim (fine).
+  int revolve = 0;
+  for (const auto& c : r.coarse.cells) revolve += c.kind == CellKind::kRevolve;
+  CHECK(revolve == 2);
+  CHECK(total_volume(r.coarse) == Approx(total_volume(r.fine)).epsilon(1e-9));
   // A size at which lcm(8) rounds the count up: bands beside the bolt-hole column.
   const Run s = decompose_both(test::bundled_example("flange.obj").string(), 10.0);
   INFO([&] { std::string t; for (const auto& w : s.coarse.warnings) t += w + "\n"; return t; }());

@@ -105,7 +105,7 @@ void print_figures(const std::string& name, const test::DecomposeRun& r, const M
 // leave the column's cross-section unmeshable: a column-stage limit, not the band's.) The band
 // here costs more hexes than it saves (its rows are thinner than the fine profile's rows and
 // the coarse material beyond is only two rows deep): printed, not asserted.
-TEST_CASE("coarse flange C24 near the bore: a band beside the meshed bolt-hole column, conformal and complete",
+TEST_CASE("coarse flange C24 at a third of the rim: a band beside the meshed bolt-hole column, conformal and complete",
           "[sweep][coarse]") {
   models::PlateParams p;
   p.bore_radius = 10;
