@@ -7,7 +7,8 @@
 //                      M = 240 divisions into a new mesh (the kernel's first-touch page faults
 //                      of the result included)
 //     revolve_warm     the same into a mesh whose vectors keep their capacity
-//     sector_pattern   one sector of M/24 divisions revolved, then pattern_hex_mesh x 24
+//     sector_pattern   one sector of M/24 divisions revolved, then pattern_hex_mesh x 24 sharing
+//                      the periodic nodes (sector_periodic_nodes): the same nodes as revolve_fresh
 //     Seconds (wall) and CPU seconds (the process's user + system time, page faults included:
 //     the figure that does not depend on how many other processes share the core) are each
 //     the best of the repeats. bytes_per_hex = allocated connectivity (32 B) +
@@ -143,7 +144,7 @@ void run_throughput(const std::vector<double>& targets, int repeats) {
         HexMesh m;
         pattern.measure([&] {
           revolve_quad_mesh_phase(profile, kDivisions, 0.0, 0, kDivisions / kSectors, axis, m);
-          pattern_hex_mesh(m, kSectors, axis);
+          pattern_hex_mesh(m, kSectors, axis, sector_periodic_nodes(0, m.nodes.size(), kDivisions / kSectors));
         });
         if (rep + 1 == repeats) kept = std::move(m);
       }

@@ -1,6 +1,8 @@
 #pragma once
 /// @file revolve_quad_mesh.h  Revolving an (r, z) quad mesh through a full turn.
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include "symhex/core/axis.h"
 #include "symhex/core/hex_mesh.h"
@@ -27,8 +29,20 @@ std::size_t revolve_quad_mesh_phase(const QuadMesh& profile, int angle_divisions
                                     int count, const Axis& axis, HexMesh& mesh, std::int32_t cell_id = 0);
 
 /// Appends `copies - 1` rotated copies of the whole of `mesh` (by 2πk/copies about the axis,
-/// k = 1 .. copies-1), nodes and ids included; the copies are not merged (shared periodic
-/// faces need a merge of coincident nodes). Returns the number of hexes appended.
-std::size_t pattern_hex_mesh(HexMesh& mesh, int copies, const Axis& axis);
+/// k = 1 .. copies-1), nodes and ids included. `periodic` lists node pairs {s, e}: s on the
+/// sector's start side, e = s rotated by 2π/copies on its end side. Copy k then takes copy
+/// k-1's e for its s and the last copy copy 0's s for its e (one conformal full turn, no
+/// duplicate node: each copy appends nodes.size() - periodic.size() nodes, the last one
+/// nodes.size() - 2·periodic.size()); without pairs
+/// the copies are not merged. Returns the number of hexes appended.
+/// @throws GeometryError when copies < 1, a pair is out of range or repeats a node, or > 2^32 nodes.
+std::size_t pattern_hex_mesh(HexMesh& mesh, int copies, const Axis& axis,
+                             const std::vector<std::array<std::uint32_t, 2>>& periodic = {});
+
+/// The periodic pairs of an open sector appended by revolve_quad_mesh_phase (count < M) at
+/// node id `first_node` with `node_count` nodes: {first + u·(count+1), first + u·(count+1) + count}
+/// per revolved 2D node u. @throws GeometryError when node_count is not a multiple of count + 1.
+std::vector<std::array<std::uint32_t, 2>> sector_periodic_nodes(std::uint32_t first_node, std::size_t node_count,
+                                                                int count);
 
 }  // namespace symhex
