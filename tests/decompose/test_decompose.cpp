@@ -14,6 +14,8 @@
 #include "symhex/decompose/decompose_assembly.h"
 #include "symhex/io/read_assembly.h"
 #include "symhex/meridian/make_meridian_inputs.h"
+#include "symhex/check/check_hex_mesh.h"
+#include "symhex/sweep/mesh_emr.h"
 
 using namespace symhex;
 
@@ -97,9 +99,16 @@ void validate(const Run& r) {
       for (std::size_t k = 0; k < cat.size(); ++k) {
         CHECK(cat[k].edge == loop[(off + k) % loop.size()].edge);
       }
-      if (s + 1 < col.segments.size()) {
+      // The segment above: the next one (stacked), or the next level's in the same sub-strip.
+      std::size_t above = s + 1;
+      if (!col.substrip_lines.empty()) {
+        above = col.segments.size();
+        for (std::size_t o = 0; o < col.segments.size(); ++o)
+          if (col.segments[o].substrip == seg.substrip && col.segments[o].level == seg.level + 1) above = o;
+      }
+      if (above < col.segments.size()) {
         const auto& top = seg.sides[2];
-        const auto& next = col.segments[s + 1].sides[0];
+        const auto& next = col.segments[above].sides[0];
         REQUIRE(top.size() == next.size());
         for (std::size_t k = 0; k < top.size(); ++k) {
           CHECK(top[k].edge == next[next.size() - 1 - k].edge);
@@ -257,6 +266,33 @@ TEST_CASE("rim slots and hub lugs are axial columns", "[decompose]") {
     validate(r);
     REQUIRE(r.emr.columns.size() == 1);
     CHECK(r.emr.columns[0].order == 10);
+  }
+}
+
+// Known gaps (session 4): the slots' column is open at the rim (its walls end on the free
+// linking side s = 1, which carries the angle list's nodes: "leaves the master sector or crosses
+// a linking side"); the lugs' column is split into sub-strips, but the box lugs united with the
+// faceted hub leave vertices at r 29.995-29.998 beside the r = 30 line, so a segment region's
+// forced mapping degenerates in the profile mesh (mesh_emr throws).
+TEST_CASE("rim slots and hub lugs: the columns mesh complete and clean", "[decompose][mesh][!mayfail]") {
+  for (int which = 0; which < 2; ++which) {
+    INFO((which == 0 ? "slots" : "lugs"));
+    const auto f = which == 0 ? models::make_rim_slots(8, 180, 6.0, 10.0) : models::make_hub_with_lugs(10, 180);
+    const Run r = decompose(single(f.mesh));
+    for (const auto& c : r.emr.cells) CHECK(c.kind != CellKind::kResidual);
+    const EmrMeshResult m = mesh_emr(r.assembly, r.emr, {});
+    std::string warnings;
+    for (const auto& w : m.warnings) warnings += w + "\n";
+    INFO(warnings);
+    CHECK(m.unmeshed_cells.empty());
+    const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
+    CHECK(c.check.inverted == 0);
+    CHECK(c.check.duplicate_nodes == 0);
+    CHECK(c.check.overused_faces == 0);
+    CHECK(c.check.open_boundary_edges == 0);
+    CHECK(c.check.min_scaled_jacobian >= 0.3);
+    CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
+    CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
   }
 }
 

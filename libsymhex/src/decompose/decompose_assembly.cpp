@@ -540,6 +540,14 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         const double lt = std::max(eps, tol.contact_abs());
         for (double l : lines)
           if ((sub.empty() || l - sub.back() > lt) && l > cols[i].strip_lo + lt && l < cols[i].strip_hi - lt) sub.push_back(l);
+        // A vertex near a sub-strip line but off it (a faceted surface united with a box: the
+        // lugs' r 29.995 beside r = 30) would leave sliver pieces: not split.
+        for (const Vec2& v : arr.vertices) {
+          const double vs = cols[i].radial_strip ? v.y : v.x, ve = cols[i].radial_strip ? v.x : v.y;
+          if (ve < cols[i].ext_lo - lt || ve > cols[i].ext_hi + lt) continue;
+          for (double l : sub)
+            if (std::abs(vs - l) > lt && std::abs(vs - l) < 0.25 * H) straight = false;
+        }
         // Radial strips are not split yet (engine5's port column: not four-sided pieces).
         if (straight && !sub.empty() && !cols[i].radial_strip) {
           cols[i].substrips = sub;
