@@ -70,7 +70,7 @@ TEST_CASE("pattern_hex_mesh with sector_periodic_nodes equals the full revolve",
   }
 }
 
-TEST_CASE("pattern_hex_mesh without pairs keeps the copies apart; bad pairs throw", "[benchmarks][pattern]") {
+TEST_CASE("pattern_hex_mesh without pairs keeps the copies apart, bad pairs throw", "[benchmarks][pattern]") {
   const QuadMesh profile = block_profile(2, 2);
   const Axis axis;
   HexMesh m;

@@ -46,10 +46,15 @@ void check_volume_accounting(const Run& r) {
         if (mem == static_cast<std::int32_t>(c)) m = cg.master;
     expected[m] += r.assembly.components[c].mesh.volume();
   }
+  // 1e-4 relative, with a margin of 1e-7 of the whole assembly's volume: turbo3d's
+  // t3d_impeller_03 is a 0.13 x 0.07 x 0.12 box artefact (12 triangles, volume 1.7e-4),
+  // smaller than the contact tolerance, whose footprint the cell graph drops as a sliver.
+  double total = 0;
+  for (double e : expected) total += e;
   for (std::size_t c = 0; c < n; ++c) {
     if (expected[c] == 0) continue;
     INFO("component " << r.assembly.components[c].name);
-    CHECK(vol[c] == Approx(expected[c]).epsilon(1e-4));
+    CHECK(vol[c] == Approx(expected[c]).epsilon(1e-4).margin(1e-7 * total));
   }
   const auto& vf = r.emr.volume_fractions;
   CHECK(vf.axisymmetric + vf.cyclic + vf.transition + vf.residual == Approx(1.0).epsilon(1e-9));

@@ -110,8 +110,9 @@ TEST_CASE("symhex mesh --intent coarse: hub_casing's bands are conformal with th
   CHECK(b.min_sj >= 0.3);
   CHECK(b.overused == 0);
   CHECK(b.with_revolve > 0);
-  // The fine faces (the pads' linking sides r = 40 and r = 50) carry exactly the fine group's
-  // angle list, which is what the column's arcs carry (DESIGN.md conformity rule 3).
+  // The band's fine side (the nodes it shares with the pad column's sector hexes, on the
+  // column's widened linking line) carries exactly the fine group's angle list, which is what
+  // the column's arcs carry (DESIGN.md conformity rule 3).
   int m_fine = 0;
   double phase = 0;
   for (const auto& g : rc["mesh"]["angular_groups"])
@@ -120,13 +121,16 @@ TEST_CASE("symhex mesh --intent coarse: hub_casing's bands are conformal with th
       phase = g["phase"].get<double>();
     }
   REQUIRE(m_fine > 0);
+  std::vector<char> in_sector(coarse.mesh.nodes.size(), 0);
+  for (std::size_t h = 0; h < coarse.mesh.hexes.size(); ++h)
+    if (coarse.mesh.kind_ids[h] == static_cast<std::int32_t>(CellKind::kSector))
+      for (auto v : coarse.mesh.hexes[h]) in_sector[v] = 1;
   std::size_t on_fine = 0, off_list = 0;
   for (std::size_t h = 0; h < coarse.mesh.hexes.size(); ++h) {
     if (coarse.mesh.kind_ids[h] != static_cast<std::int32_t>(CellKind::kTransition)) continue;
     for (auto v : coarse.mesh.hexes[h]) {
+      if (!in_sector[v]) continue;
       const Vec3& p = coarse.mesh.nodes[v];
-      const double r = std::hypot(p.x, p.y);
-      if (std::abs(r - 40) > 1e-6 && std::abs(r - 50) > 1e-6) continue;
       ++on_fine;
       const double j = (std::atan2(p.y, p.x) - phase) * m_fine / (2 * M_PI);
       if (std::abs(j - std::round(j)) > 1e-6) ++off_list;
