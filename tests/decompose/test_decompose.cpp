@@ -4,6 +4,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "decompose/decompose_detail.h"
 #include "models/fixtures.h"
@@ -363,6 +366,61 @@ TEST_CASE("an lcm blow-up in the fine intent names the orders", "[decompose]") {
     CHECK(m.find("37") != std::string::npos);
     CHECK(m.find("24") != std::string::npos);
   }
+}
+
+TEST_CASE("emr.json carries side-by-side segments: hub_casing's pad column grid and its constraints", "[decompose][cli]") {
+  const auto dir = test::fresh_dir("decompose_side_by_side");
+  const auto res = test::run_symhex({"decompose", test::bundled_example("hub_casing.obj").string(), "--out", dir.string(), "--quiet"});
+  INFO(res.err);
+  REQUIRE(res.exit_code == 0);
+  const auto emr = nlohmann::json::parse(test::read_text(dir / "emr.json"));
+  REQUIRE(emr["columns"].size() == 1);
+  const auto& col = emr["columns"][0];
+  CHECK(col["order"].get<int>() == 10);
+  // The pads meet the hub ring (r = 40) and touch the casing bore (r = 50) inside the widened strip.
+  const auto lines = col["substrip_lines"].get<std::vector<double>>();
+  REQUIRE(lines.size() >= 2);
+  const auto strip = col["strip"].get<std::vector<double>>();
+  REQUIRE(strip.size() == 2);
+  CHECK(strip[0] < 40.0 - 1e-6);
+  CHECK(strip[1] > 50.0 + 1e-6);
+  const auto near = [&](double r) {
+    for (double l : lines)
+      if (std::abs(l - r) < 1e-3 * (strip[1] - strip[0])) return true;
+    return false;
+  };
+  CHECK(near(40.0));
+  CHECK(near(50.0));
+  for (std::size_t i = 1; i < lines.size(); ++i) CHECK(lines[i] > lines[i - 1]);
+  CHECK(col["level_lines"].size() >= 2);
+  // Segments: distinct (level, sub-strip) pieces of that grid, in (level, sub-strip) order.
+  std::vector<std::pair<int, int>> keys;
+  for (const auto& s : col["segments"]) {
+    const int level = s["level"].get<int>(), sub = s["substrip"].get<int>();
+    CHECK(level >= 0);
+    CHECK(level + 1 < static_cast<int>(col["level_lines"].size()));
+    CHECK(sub >= 0);
+    CHECK(sub <= static_cast<int>(lines.size()));
+    keys.emplace_back(level, sub);
+  }
+  REQUIRE(keys.size() >= 2);
+  for (std::size_t i = 1; i < keys.size(); ++i) CHECK(keys[i - 1] < keys[i]);
+  // The profile mesh's ties are in the constraint graph: one per pair of segments of one level
+  // (linking sides) and one per pair of one sub-strip (transverse sides).
+  std::size_t want_level = 0, want_sub = 0, got_level = 0, got_sub = 0;
+  for (std::size_t a = 0; a < keys.size(); ++a)
+    for (std::size_t b = a + 1; b < keys.size(); ++b) {
+      want_level += keys[a].first == keys[b].first;
+      want_sub += keys[a].second == keys[b].second;
+    }
+  for (const auto& c : emr["constraints"]) {
+    const auto what = c["what"].get<std::string>();
+    got_level += what == "linking sides of side-by-side segments of one level";
+    got_sub += what == "transverse sides of side-by-side segments of one sub-strip";
+  }
+  CHECK(got_level == want_level);
+  CHECK(got_sub == want_sub);
+  CHECK(want_level + want_sub > 0);
 }
 
 TEST_CASE("symhex decompose writes report.json, emr.json, cells.vtp and profiles.svg", "[decompose][cli]") {

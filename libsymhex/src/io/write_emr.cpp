@@ -149,6 +149,8 @@ std::string emr_json(const Emr& emr, const std::vector<std::string>& names) {
       sj["region"] = s.region;
       sj["component"] = s.component;
       sj["cell"] = s.cell;
+      sj["level"] = s.level;
+      sj["substrip"] = s.substrip;
       Json sides = Json::array();
       for (const auto& side : s.sides) sides.push_back(uses_json(side));
       sj["sides"] = sides;
@@ -159,6 +161,10 @@ std::string emr_json(const Emr& emr, const std::vector<std::string>& names) {
     for (const auto& l : col.section)
       section.push_back({{"component", l.component}, {"points", polygon_json(l.points)}, {"segments", l.segments}});
     cj["section"] = section;
+    cj["strip"] = Json::array({col.strip_lo, col.strip_hi});
+    cj["radial_strip"] = col.radial_strip;
+    cj["substrip_lines"] = col.substrip_lines;
+    cj["level_lines"] = col.level_lines;
     cj["reflected"] = col.reflected;
     cj["mirror_theta"] = col.mirror_theta_rad;
     cj["note"] = col.note;
@@ -193,6 +199,21 @@ std::string emr_json(const Emr& emr, const std::vector<std::string>& names) {
                       {"a", uses_json(s.sides[1])}, {"b", uses_json(s.sides[3])}, {"equal_spacing", true}});
       cons.push_back({{"type", "equal"}, {"what", "transverse sides of a column segment"}, {"column", col.id},
                       {"a", uses_json(s.sides[0])}, {"b", uses_json(s.sides[2])}});
+    }
+    // Side-by-side segments: one layer count per level and one transverse count per sub-strip,
+    // across void too (the column is swept as one (level, sub-strip) grid).
+    if (!col.substrip_lines.empty()) {
+      for (std::size_t a = 0; a < col.segments.size(); ++a)
+        for (std::size_t b = a + 1; b < col.segments.size(); ++b) {
+          const auto& sa = col.segments[a];
+          const auto& sb = col.segments[b];
+          if (sa.level == sb.level)
+            cons.push_back({{"type", "equal"}, {"what", "linking sides of side-by-side segments of one level"},
+                            {"column", col.id}, {"a", uses_json(sa.sides[1])}, {"b", uses_json(sb.sides[1])}});
+          if (sa.substrip == sb.substrip)
+            cons.push_back({{"type", "equal"}, {"what", "transverse sides of side-by-side segments of one sub-strip"},
+                            {"column", col.id}, {"a", uses_json(sa.sides[0])}, {"b", uses_json(sb.sides[0])}});
+        }
     }
     if (col.angular_group >= 0)
       cons.push_back({{"type", "divides"}, {"what", "sector arcs carry M_g / n"}, {"column", col.id},
