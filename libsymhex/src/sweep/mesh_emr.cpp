@@ -17,14 +17,6 @@
 #include "symhex/sweep/mesh_swept_column.h"
 #include "symhex/sweep/mesh_transition_band.h"
 
-// The column and transition meshers are written in parallel with this file: referenced
-// weakly, so the library links (and says so per cell) until they exist.
-namespace symhex {
-ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, const Column& column,
-                                   const ColumnMeshInput& input) __attribute__((weak));
-TransitionMeshResult mesh_transition_band(const Axis& axis, const TransitionMeshInput& input) __attribute__((weak));
-}  // namespace symhex
-
 namespace symhex {
 
 namespace {
@@ -413,7 +405,6 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
           if (cell.column < 0 || column_owner[cell.column] != cell.id) break;
           const Column& col = emr.columns[cell.column];
           const std::string cw = "column " + std::to_string(col.id) + " (" + what + ")";
-          if (!&mesh_swept_column) throw GeometryError(cw + ": swept columns are not meshed in this build yet");
           ColumnMeshInput in;
           if (!col.substrip_lines.empty()) side_by_side_layers(pm, g, col, cw, in);
           for (std::size_t s = 0; s < col.segments.size() && col.substrip_lines.empty(); ++s) {
@@ -445,7 +436,6 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
           if (cell.transition < 0 || cell.transition >= static_cast<std::int32_t>(emr.transitions.size()))
             throw GeometryError(what + ": no transition band");
           const TransitionBand& band = emr.transitions[cell.transition];
-          if (!&mesh_transition_band) throw GeometryError(what + ": transition bands are not meshed in this build yet");
           // Stacked bands are meshed as one by the first of the stack.
           const std::vector<std::int32_t> members =
               band.stack.size() > 1 ? band.stack : std::vector<std::int32_t>{cell.transition};
