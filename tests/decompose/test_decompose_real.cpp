@@ -48,7 +48,8 @@ void check_volume_accounting(const Run& r) {
   }
   // 1e-4 relative, with a margin of 1e-7 of the whole assembly's volume: turbo3d's
   // t3d_impeller_03 is a 0.13 x 0.07 x 0.12 box artefact (12 triangles, volume 1.7e-4),
-  // smaller than the contact tolerance, whose footprint the cell graph drops as a sliver.
+  // smaller than the contact tolerance, whose footprint the cell graph drops as a sliver (with a
+  // warning, checked in the test).
   double total = 0;
   for (double e : expected) total += e;
   for (std::size_t c = 0; c < n; ++c) {
@@ -101,5 +102,15 @@ TEST_CASE("turbo3d impeller: the blades are one master plus 8 rotations, the twi
   CHECK(residual > 0);
   // The blade column extends through the hub (interfaces do not stop it), so both are residual.
   CHECK(r.emr.volume_fractions.residual > 0.99);
+  // t3d_impeller_03, the box artefact below the contact tolerance, gets no cell, and says so.
+  std::size_t no_cell = 0;
+  bool named = false;
+  for (const auto& w : r.emr.warnings)
+    if (w.find("has no cell") != std::string::npos) {
+      ++no_cell;
+      named = named || w.find("'t3d_impeller_03'") != std::string::npos;
+    }
+  CHECK(no_cell == 1);
+  CHECK(named);
   check_volume_accounting(r);
 }

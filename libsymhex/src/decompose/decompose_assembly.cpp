@@ -1062,6 +1062,18 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     }
   }
   if (total > 0) emr.volume_fractions = {axi / total, cyc / total, tra / total, res / total};
+  // A component without any cell (its footprint thinner than the slivers the cell graph drops)
+  // is never left out silently.
+  std::vector<char> has_cell(assembly.components.size(), 0);
+  for (const auto& cell : emr.cells)
+    if (cell.component >= 0) has_cell[cell.component] = 1;
+  for (std::size_t c = 0; c < assembly.components.size(); ++c) {
+    if (has_cell[c] || master_of[c] != static_cast<std::int32_t>(c)) continue;
+    std::ostringstream w;
+    w << "component '" << assembly.components[c].name << "' (volume " << assembly.components[c].mesh.volume()
+      << ") has no cell: its meridian footprint is thinner than twice the contact tolerance, so it is left out";
+    emr.warnings.push_back(w.str());
+  }
   if (progress) progress("decompose", 1.0);
   return emr;
 }
