@@ -11,6 +11,7 @@
 #include "decompose/decompose_detail.h"
 #include "models/fixtures.h"
 #include "models/models.h"
+#include "support/decompose_run.h"
 #include "support/test_support.h"
 #include "symhex/classify/classify_assembly.h"
 #include "symhex/core/error.h"
@@ -24,39 +25,24 @@ using namespace symhex;
 
 namespace {
 
-struct Run {
-  Assembly assembly;
-  ClassifyResult cls;
-  MeridianArrangement arr;
-  Emr emr;
-};
+// The shared decomposition fixture (tests/support/decompose_run.h), fine intent only.
+using Run = test::DecomposeRun;
 
 Run decompose(Assembly a, const DecomposeOptions& o = {}, bool axis_known = true) {
-  Run r;
-  r.assembly = std::move(a);
-  std::optional<Axis> axis;
-  if (axis_known) axis = Axis{};
-  r.cls = classify_assembly(r.assembly, axis, {}, {});
-  r.arr = build_meridian_arrangement(r.assembly, r.cls.axis, make_meridian_inputs(r.cls));
-  r.emr = decompose_assembly(r.assembly, r.cls, r.arr, o);
-  return r;
+  return test::run_decompose(std::move(a), o, axis_known, /*coarse_too=*/false);
 }
 
 Run decompose_file(const std::string& path, const DecomposeOptions& o = {}, bool axis_known = true) {
-  return decompose(read_assembly({path}), o, axis_known);
+  return test::run_decompose_file(path, o, axis_known, /*coarse_too=*/false);
 }
 
-Assembly single(const TriangleMesh& m, const std::string& name = "part") {
-  Assembly a;
-  a.components.push_back(Component{name, "", 0, m});
-  return a;
-}
+Assembly single(const TriangleMesh& m, const std::string& name = "part") { return test::make_single_assembly(m, name); }
 
 /// The cell graph's contract: CCW outer loops, CW holes, consecutive uses sharing a vertex,
 /// four-sided column segments whose sides concatenate to the region's loop and whose stacked
 /// transverse sides coincide; cells add up to each component's volume within 1e-4.
 void validate(const Run& r) {
-  const CellGraph& g = r.emr.graph;
+  const CellGraph& g = r.fine.graph;
   REQUIRE(!g.regions.empty());
   for (std::size_t i = 0; i < g.regions.size(); ++i) {
     const auto& R = g.regions[i];
@@ -78,14 +64,14 @@ void validate(const Run& r) {
       }
     }
   }
-  for (const auto& col : r.emr.columns) {
+  for (const auto& col : r.fine.columns) {
     INFO("column " << col.id << ": " << col.note);
     CHECK(col.order >= 1);
     // A residual column is not swept: its segments need not be four-sided (it is warned about).
     bool residual = false;
-    for (const auto& seg : col.segments) residual = residual || r.emr.cells[seg.cell].kind == CellKind::kResidual;
+    for (const auto& seg : col.segments) residual = residual || r.fine.cells[seg.cell].kind == CellKind::kResidual;
     if (residual) {
-      CHECK(!r.emr.warnings.empty());
+      CHECK(!r.fine.warnings.empty());
       continue;
     }
     for (std::size_t s = 0; s < col.segments.size(); ++s) {
@@ -121,11 +107,11 @@ void validate(const Run& r) {
     }
   }
   std::vector<double> vol(r.assembly.components.size(), 0);
-  for (const auto& c : r.emr.cells) vol[c.component] += c.volume;
+  for (const auto& c : r.fine.cells) vol[c.component] += c.volume;
   std::vector<double> expected(r.assembly.components.size(), 0);
   for (std::size_t c = 0; c < r.assembly.components.size(); ++c) {
     std::int32_t m = static_cast<std::int32_t>(c);
-    for (const auto& cg : r.emr.congruent)
+    for (const auto& cg : r.fine.congruent)
       for (auto mem : cg.members)
         if (mem == static_cast<std::int32_t>(c)) m = cg.master;
     expected[m] += r.assembly.components[c].mesh.volume();
@@ -135,7 +121,7 @@ void validate(const Run& r) {
     INFO("component " << r.assembly.components[c].name);
     CHECK(vol[c] == Approx(expected[c]).epsilon(1e-4));
   }
-  const auto& vf = r.emr.volume_fractions;
+  const auto& vf = r.fine.volume_fractions;
   CHECK(vf.axisymmetric + vf.cyclic + vf.transition + vf.residual == Approx(1.0).epsilon(1e-9));
 }
 
@@ -156,19 +142,19 @@ void print_fractions(const std::string& name, const Emr& e) {
 TEST_CASE("the axisymmetric stack: revolve cells and a core below r_core", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("stack.obj").string());
   validate(r);
-  CHECK(r.emr.columns.empty());
-  CHECK(count(r.emr, CellKind::kCore) == 1);
-  CHECK(count(r.emr, CellKind::kRevolve) == 3);
-  CHECK(r.emr.core_radius_abs == Approx(5.0));
-  REQUIRE(r.emr.groups.size() == 1);
-  CHECK(r.emr.groups[0].divisions % 4 == 0);
-  CHECK(r.emr.volume_fractions.axisymmetric == Approx(1.0));
+  CHECK(r.fine.columns.empty());
+  CHECK(count(r.fine, CellKind::kCore) == 1);
+  CHECK(count(r.fine, CellKind::kRevolve) == 3);
+  CHECK(r.fine.core_radius_abs == Approx(5.0));
+  REQUIRE(r.fine.groups.size() == 1);
+  CHECK(r.fine.groups[0].divisions % 4 == 0);
+  CHECK(r.fine.volume_fractions.axisymmetric == Approx(1.0));
   bool rim = false;
-  for (const auto& e : r.emr.graph.edges) rim = rim || e.role == CellEdgeRole::kCoreRim;
+  for (const auto& e : r.fine.graph.edges) rim = rim || e.role == CellEdgeRole::kCoreRim;
   CHECK(rim);
   // The graph's regions cover the meridian's material.
   double a = 0, b = 0;
-  for (const auto& R : r.emr.graph.regions) a += R.area;
+  for (const auto& R : r.fine.graph.regions) a += R.area;
   for (const auto& R : r.arr.regions) if (R.component >= 0) b += R.area;
   CHECK(a == Approx(b).epsilon(1e-9));
 }
@@ -178,16 +164,16 @@ TEST_CASE("the axisymmetric stack: revolve cells and a core below r_core", "[dec
 TEST_CASE("the bundled flange: one axial C8 column r 59-71 widened by H/2, z 0-12, the rest revolve", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("flange.obj").string());
   validate(r);
-  REQUIRE(r.emr.columns.size() == 1);
-  const Column& c = r.emr.columns[0];
+  REQUIRE(r.fine.columns.size() == 1);
+  const Column& c = r.fine.columns[0];
   CHECK(c.order == 8);
   CHECK(c.sweep == SweepKind::kAxial);
   REQUIRE(c.segments.size() == 1);
   double rmin = 1e9, rmax = -1e9, zmin = 1e9, zmax = -1e9;
-  for (const Vec2& p : detail::loop_points(r.emr.graph, r.emr.graph.regions[c.segments[0].region].loops[0])) {
+  for (const Vec2& p : detail::loop_points(r.fine.graph, r.fine.graph.regions[c.segments[0].region].loops[0])) {
     rmin = std::min(rmin, p.x); rmax = std::max(rmax, p.x); zmin = std::min(zmin, p.y); zmax = std::max(zmax, p.y);
   }
-  const double H = r.emr.size_abs;
+  const double H = r.fine.size_abs;
   CHECK(rmin == Approx(59 - 0.5 * H).margin(1e-6));
   CHECK(rmax == Approx(71 + 0.5 * H).margin(1e-6));
   CHECK(zmin == Approx(0).margin(1e-6));
@@ -197,15 +183,15 @@ TEST_CASE("the bundled flange: one axial C8 column r 59-71 widened by H/2, z 0-1
   const double d = std::fmod(c.theta0_rad + 100 * M_PI / 4, M_PI / 4);
   CHECK(d > half);
   CHECK(d < M_PI / 4 - half);
-  CHECK(count(r.emr, CellKind::kSector) == 1);
-  CHECK(count(r.emr, CellKind::kRevolve) == 1);
+  CHECK(count(r.fine, CellKind::kSector) == 1);
+  CHECK(count(r.fine, CellKind::kRevolve) == 1);
   // Linking sides r = const cut through the plate, caps free.
   for (int s : {1, 3})
-    for (const auto& u : c.segments[0].sides[s]) CHECK(r.emr.graph.edges[u.edge].labels.empty());
+    for (const auto& u : c.segments[0].sides[s]) CHECK(r.fine.graph.edges[u.edge].labels.empty());
   for (int s : {0, 2})
-    for (const auto& u : c.segments[0].sides[s]) CHECK(r.emr.graph.edges[u.edge].labels.size() == 1);
-  CHECK(r.emr.groups[0].divisions % 8 == 0);
-  print_fractions("flange", r.emr);
+    for (const auto& u : c.segments[0].sides[s]) CHECK(r.fine.graph.edges[u.edge].labels.size() == 1);
+  CHECK(r.fine.groups[0].divisions % 8 == 0);
+  print_fractions("flange", r.fine);
 }
 
 TEST_CASE("flanges with n bolt holes give one column of order n", "[decompose]") {
@@ -214,11 +200,11 @@ TEST_CASE("flanges with n bolt holes give one column of order n", "[decompose]")
     const auto f = models::make_flange(n, 180, 48);
     const Run r = decompose(single(f.mesh));
     validate(r);
-    REQUIRE(r.emr.columns.size() == 1);
-    CHECK(r.emr.columns[0].order == n);
-    CHECK(r.emr.columns[0].sweep == SweepKind::kAxial);
-    CHECK(count(r.emr, CellKind::kSector) == 1);
-    CHECK(count(r.emr, CellKind::kResidual) == 0);
+    REQUIRE(r.fine.columns.size() == 1);
+    CHECK(r.fine.columns[0].order == n);
+    CHECK(r.fine.columns[0].sweep == SweepKind::kAxial);
+    CHECK(count(r.fine, CellKind::kSector) == 1);
+    CHECK(count(r.fine, CellKind::kResidual) == 0);
   }
 }
 
@@ -226,8 +212,8 @@ TEST_CASE("a single port gives a 360 degree column of order 1", "[decompose]") {
   const auto f = models::make_single_port_flange(180, 48);
   const Run r = decompose(single(f.mesh));
   validate(r);
-  REQUIRE(r.emr.columns.size() == 1);
-  CHECK(r.emr.columns[0].order == 1);
+  REQUIRE(r.fine.columns.size() == 1);
+  CHECK(r.fine.columns[0].order == 1);
 }
 
 // The hole bottom / counterbore step lies on the footprint's outline (its (r, z) image is a
@@ -237,17 +223,17 @@ TEST_CASE("blind and counterbored holes: the column is split at the feature leve
     const auto f = models::make_blind_holes(6, 180, 48, 6.0);
     const Run r = decompose(single(f.mesh));
     validate(r);
-    REQUIRE(r.emr.columns.size() == 1);
-    CHECK(r.emr.columns[0].order == 6);
-    CHECK(r.emr.columns[0].segments.size() == 2);
+    REQUIRE(r.fine.columns.size() == 1);
+    CHECK(r.fine.columns[0].order == 6);
+    CHECK(r.fine.columns[0].segments.size() == 2);
   }
   SECTION("counterbored") {
     const auto f = models::make_counterbored_holes(6, 180, 48, 6.0, 4.0);
     const Run r = decompose(single(f.mesh));
     validate(r);
-    REQUIRE(r.emr.columns.size() == 1);
-    CHECK(r.emr.columns[0].order == 6);
-    CHECK(r.emr.columns[0].segments.size() == 2);
+    REQUIRE(r.fine.columns.size() == 1);
+    CHECK(r.fine.columns[0].order == 6);
+    CHECK(r.fine.columns[0].segments.size() == 2);
   }
 }
 
@@ -256,9 +242,9 @@ TEST_CASE("rim slots and hub lugs are axial columns", "[decompose]") {
     const auto f = models::make_rim_slots(8, 180, 6.0, 10.0);
     const Run r = decompose(single(f.mesh));
     validate(r);
-    REQUIRE(r.emr.columns.size() == 1);
-    CHECK(r.emr.columns[0].order == 8);
-    CHECK(r.emr.columns[0].sweep == SweepKind::kAxial);
+    REQUIRE(r.fine.columns.size() == 1);
+    CHECK(r.fine.columns[0].order == 8);
+    CHECK(r.fine.columns[0].sweep == SweepKind::kAxial);
   }
   // Known gap (session 3): the lugs' top and bottom faces are feature levels, and below and
   // above them the column holds the hub beside void (no linking side at the lug tip): the
@@ -267,8 +253,8 @@ TEST_CASE("rim slots and hub lugs are axial columns", "[decompose]") {
     const auto f = models::make_hub_with_lugs(10, 180);
     const Run r = decompose(single(f.mesh));
     validate(r);
-    REQUIRE(r.emr.columns.size() == 1);
-    CHECK(r.emr.columns[0].order == 10);
+    REQUIRE(r.fine.columns.size() == 1);
+    CHECK(r.fine.columns[0].order == 10);
   }
 }
 
@@ -282,8 +268,8 @@ TEST_CASE("rim slots and hub lugs: the columns mesh complete and clean", "[decom
     INFO((which == 0 ? "slots" : "lugs"));
     const auto f = which == 0 ? models::make_rim_slots(8, 180, 6.0, 10.0) : models::make_hub_with_lugs(10, 180);
     const Run r = decompose(single(f.mesh));
-    for (const auto& c : r.emr.cells) CHECK(c.kind != CellKind::kResidual);
-    const EmrMeshResult m = mesh_emr(r.assembly, r.emr, {});
+    for (const auto& c : r.fine.cells) CHECK(c.kind != CellKind::kResidual);
+    const EmrMeshResult m = mesh_emr(r.assembly, r.fine, {});
     std::string warnings;
     for (const auto& w : m.warnings) warnings += w + "\n";
     INFO(warnings);
@@ -302,15 +288,15 @@ TEST_CASE("rim slots and hub lugs: the columns mesh complete and clean", "[decom
 TEST_CASE("bundled hub and casing: the casing shares the C10 group", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("hub_casing.obj").string());
   validate(r);
-  REQUIRE(r.emr.columns.size() == 1);
-  CHECK(r.emr.columns[0].order == 10);
-  REQUIRE(r.emr.groups.size() == 1);
-  CHECK(r.emr.groups[0].lcm == 10);
-  CHECK(r.emr.groups[0].divisions % 10 == 0);
+  REQUIRE(r.fine.columns.size() == 1);
+  CHECK(r.fine.columns[0].order == 10);
+  REQUIRE(r.fine.groups.size() == 1);
+  CHECK(r.fine.groups[0].lcm == 10);
+  CHECK(r.fine.groups[0].divisions % 10 == 0);
   std::set<std::int32_t> comps;
-  for (auto c : r.emr.groups[0].cells) comps.insert(r.emr.cells[c].component);
+  for (auto c : r.fine.groups[0].cells) comps.insert(r.fine.cells[c].component);
   CHECK(comps.size() == 2);
-  print_fractions("hub_casing", r.emr);
+  print_fractions("hub_casing", r.fine);
 }
 
 // The holes' strips (r 39-51 and 55-65) are 4 apart, less than H (5.7): widened by the margin
@@ -319,16 +305,16 @@ TEST_CASE("bundled hub and casing: the casing shares the C10 group", "[decompose
 TEST_CASE("bundled C10/C4 discs: the holes' columns merge into one C2 column through both discs", "[decompose]") {
   const Run r = decompose_file(test::bundled_example("discs_c10_c4.obj").string());
   validate(r);
-  REQUIRE(r.emr.columns.size() == 1);
-  const Column& c = r.emr.columns[0];
+  REQUIRE(r.fine.columns.size() == 1);
+  const Column& c = r.fine.columns[0];
   INFO(c.note);
   CHECK(c.order == 2);
   CHECK(c.footprints.size() == 2);
   CHECK(c.segments.size() == 2);
   CHECK(c.components.size() == 2);
-  REQUIRE(r.emr.groups.size() == 1);
-  CHECK(r.emr.groups[0].lcm == 2);
-  print_fractions("discs_c10_c4", r.emr);
+  REQUIRE(r.fine.groups.size() == 1);
+  CHECK(r.fine.groups[0].lcm == 2);
+  print_fractions("discs_c10_c4", r.fine);
 }
 
 
@@ -336,14 +322,14 @@ TEST_CASE("engine5: radial ports, slotted disc, flange ring, the volume fraction
   const Run r = decompose_file(test::bundled_example("engine5.obj").string());
   validate(r);
   int radial = 0, axial = 0;
-  for (const auto& c : r.emr.columns) {
+  for (const auto& c : r.fine.columns) {
     radial += c.sweep == SweepKind::kRadial;
     axial += c.sweep == SweepKind::kAxial;
   }
   CHECK(radial == 1);
   CHECK(axial >= 2);
-  CHECK(count(r.emr, CellKind::kCore) == 1);
-  print_fractions("engine5 (paper: 60 / 28 / 5 / 4+3)", r.emr);
+  CHECK(count(r.fine, CellKind::kCore) == 1);
+  print_fractions("engine5 (paper: 60 / 28 / 5 / 4+3)", r.fine);
 }
 
 TEST_CASE("an lcm blow-up in the fine intent names the orders", "[decompose]") {
