@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "decompose/decompose_detail.h"
+#include "meridian/profile_chains.h"
 #include "symhex/core/axis.h"
 
 namespace symhex {
@@ -28,28 +30,15 @@ struct RegionShape {
 RegionShape region_shape(const CellGraph& g, const CellRegion& region) {
   RegionShape s;
   for (const auto& loop : region.loops) {
-    std::vector<Vec2> pts;
-    for (const EdgeUse& u : loop) {
-      if (u.edge < 0 || u.edge >= static_cast<std::int32_t>(g.edges.size())) continue;
-      const CellEdge& e = g.edges[u.edge];
-      std::vector<Vec2> run;
-      run.push_back(g.vertices[e.vertices[0]]);
-      run.insert(run.end(), e.shape.begin(), e.shape.end());
-      run.push_back(g.vertices[e.vertices[1]]);
-      if (u.reversed) std::reverse(run.begin(), run.end());
-      pts.insert(pts.end(), run.begin(), run.end() - 1);  // the next use starts at the last point
-    }
+    // A loop naming an edge the graph does not have is no polygon: skipped.
+    bool valid = true;
+    for (const EdgeUse& u : loop) valid = valid && u.edge >= 0 && u.edge < static_cast<std::int32_t>(g.edges.size());
+    if (!valid) continue;
+    std::vector<Vec2> pts = detail::loop_points(g, loop);
     for (const Vec2& p : pts) s.box.extend(Vec3{p.x, p.y, 0});
     if (pts.size() >= 3) s.loops.push_back(std::move(pts));
   }
   return s;
-}
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 d = b - a;
-  const double l2 = dot(d, d);
-  const double t = l2 > 0 ? std::clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-  return norm(p - (a + d * t));
 }
 
 // Distance of p to the region's boundary and whether p lies inside (even-odd over all loops).
@@ -59,7 +48,7 @@ void locate(const RegionShape& s, Vec2 p, double& boundary, bool& inside) {
   for (const auto& loop : s.loops)
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const Vec2 a = loop[i], b = loop[(i + 1) % loop.size()];
-      boundary = std::min(boundary, segment_distance(p, a, b));
+      boundary = std::min(boundary, detail::point_segment_distance(p, a, b));
       if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (b.x - a.x) * (p.y - a.y) / (b.y - a.y)) inside = !inside;
     }
 }
