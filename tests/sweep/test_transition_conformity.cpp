@@ -139,17 +139,12 @@ TEST_CASE("coarse flange C24 at a third of the rim: a band beside the meshed bol
   CHECK(again.mesh.hexes == m.coarse.mesh.hexes);
 }
 
-// hub_casing: once the pad column meshes (side-by-side segments), the coarse mesh is complete
+// hub_casing: the pad column meshes (side-by-side segments), and the coarse mesh is complete
 // and conformal across the C10 interface; the hub's band beside the column meets >= 95 % >= 0.5.
 TEST_CASE("coarse hub_casing: bands and the meshed pad column in one conformal mesh", "[sweep][coarse]") {
   const test::DecomposeRun r = test::run_decompose_file(test::bundled_example("hub_casing.obj").string());
   INFO(warnings_of(r.coarse));
   REQUIRE(!r.coarse.transitions.empty());
-  const EmrMeshResult probe = mesh_emr(r.assembly, r.coarse);
-  if (!probe.unmeshed_cells.empty()) {
-    WARN("hub_casing's pad column does not mesh on this tree yet: conformity with it not tested\n" << warnings_of(r.coarse, &probe));
-    return;
-  }
   const Meshed m = mesh_both_and_check(r);
   print_figures("hub_casing", r, m);
   CHECK(m.coarse.mesh.hexes.size() < m.fine.mesh.hexes.size());
@@ -158,17 +153,12 @@ TEST_CASE("coarse hub_casing: bands and the meshed pad column in one conformal m
   CHECK(band_q.share_ge_0_5 >= 0.95);
 }
 
-// engine5: the slotted disc's band beside the rim-slot column, once that column meshes.
-TEST_CASE("coarse engine5: the slotted disc's band with its meshed column", "[sweep][coarse][slow]") {
+// engine5: the slotted disc's band beside the rim-slot column.
+// [!mayfail] while the rim-slot column is left out (its walls end on the free rim side).
+TEST_CASE("coarse engine5: the slotted disc's band with its meshed column", "[sweep][coarse][slow][!mayfail]") {
   const test::DecomposeRun r = test::run_decompose_file(test::bundled_example("engine5.obj").string());
   INFO(warnings_of(r.coarse));
   REQUIRE(!r.coarse.transitions.empty());
-  const EmrMeshResult probe = mesh_emr(r.assembly, r.coarse);
-  if (!probe.unmeshed_cells.empty()) {
-    WARN("engine5: cells left out on this tree, conformity of the band with its column not tested\n"
-         << warnings_of(r.coarse, &probe));
-    return;
-  }
   const Meshed m = mesh_both_and_check(r);
   print_figures("engine5", r, m);
   const Quality band_q = quality_of(m.coarse.mesh, static_cast<int>(CellKind::kTransition));
