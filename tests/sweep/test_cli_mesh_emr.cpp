@@ -176,16 +176,18 @@ TEST_CASE("symhex mesh: --all-solid gives the mixed-dimensional mesh", "[sweep][
   CHECK(keys(0, ma.hexes.size()) == keys(ma.hexes.size(), both.hexes.size()));
 }
 
-// Known failure (end of session 2): engine5 now stops earlier, at the casing's inverted quad,
-// so the residual-cell message is not reached (it still exits 1 and writes nothing).
-TEST_CASE("symhex mesh: --require-complete fails on a residual cell and writes nothing", "[sweep][cli][emr][slow][!mayfail]") {
-  // engine5's casing (radial ports) and flange ring are residual until radial/merged columns exist.
+// turbo3d_impeller's master blade is twisted (its angular position drifts by 4.85 deg along the
+// sweep), so its column is a residual cell: --require-complete refuses it by name, exits 1 and
+// writes nothing (without the option the residual is reported and left out).
+TEST_CASE("symhex mesh: --require-complete fails on a residual cell and writes nothing", "[sweep][cli][emr][real]") {
   const auto out = fresh_dir("emr_require") / "out";
-  const std::string in = bundled_example("engine5.obj").string();
+  const std::string in = shared_data("turbo3d_impeller/t3d_impeller_assembly.obj").string();
   const auto r = run_symhex({"mesh", in, "--require-complete", "--quiet", "--out", out.string()});
   CHECK(r.exit_code == 1);
-  CHECK_THAT(r.err, Catch::Contains("require-complete") || Catch::Contains("could not"));
+  CHECK_THAT(r.err, Catch::Contains("--require-complete") && Catch::Contains("residual") &&
+                        Catch::Contains("twisted") && Catch::Contains("t3d_impeller_01"));
   CHECK(list_dir(out).empty());
+  CHECK_FALSE(std::filesystem::exists(out));
 }
 
 namespace {
