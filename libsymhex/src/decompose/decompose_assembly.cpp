@@ -12,6 +12,7 @@
 
 #include "decompose/decompose_detail.h"
 #include "decompose/plan_transition_bands.h"
+#include "decompose/test_mirror_symmetry.h"
 #include "symhex/core/error.h"
 
 namespace symhex {
@@ -1013,6 +1014,11 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     col.reflected = false;
     (void)dth;
   }
+  // Mirror test at the gaps' middles (test_mirror_symmetry.h): reflected columns, multiplier × 2.
+  detail::SurfaceDistanceCache mirror_surfaces(assembly);
+  std::vector<double> mirror_theta0;
+  if (options.allow_reflection)
+    detail::reflect_symmetric_columns(assembly, frame, emr, tol.contact_abs(), false, mirror_surfaces, mirror_theta0);
   for (auto& ag : emr.groups) {
     bool phased = false;
     const double dth = kTwoPi / std::max(1, ag.divisions);
@@ -1028,6 +1034,8 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
       }
     }
   }
+  if (options.allow_reflection)  // the snapped cuts: re-tested where they moved; mirror planes set
+    detail::reflect_symmetric_columns(assembly, frame, emr, tol.contact_abs(), true, mirror_surfaces, mirror_theta0);
 
   // ---- volumes --------------------------------------------------------------------------------------------
   for (auto& cell : emr.cells) {

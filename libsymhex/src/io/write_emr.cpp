@@ -167,13 +167,17 @@ std::string emr_json(const Emr& emr, const std::vector<std::string>& names) {
     cj["level_lines"] = col.level_lines;
     cj["reflected"] = col.reflected;
     cj["mirror_theta"] = col.mirror_theta_rad;
+    // The master's angular range: half a sector [theta0, mirror_theta] when reflected.
+    cj["master_theta"] = Json::array({col.theta0_rad, col.theta0_rad + (col.reflected ? M_PI : 2 * M_PI) / std::max(1, col.order)});
     cj["note"] = col.note;
     cols.push_back(cj);
     // Transforms: the master sector's rotations (and the reflection when the mirror test passed).
     Json rot = Json::array();
     for (int k = 1; k < col.order; ++k) rot.push_back(2 * M_PI * k / col.order);
     Json tj = {{"column", col.id}, {"rotations", rot}};
-    if (col.reflected) tj["reflection"] = {{"theta", col.mirror_theta_rad}};
+    // Reflected: the half sector is first reflected in the half-plane θ = theta (completing the
+    // master sector), then the sector is rotated.
+    if (col.reflected) tj["reflection"] = {{"theta", col.mirror_theta_rad}, {"master", Json::array({col.theta0_rad, col.mirror_theta_rad})}};
     transforms.push_back(tj);
   }
   j["columns"] = cols;

@@ -146,4 +146,52 @@ std::size_t pattern_hex_mesh(HexMesh& mesh, int copies, const Axis& axis,
   return h * static_cast<std::size_t>(copies - 1);
 }
 
+std::vector<std::uint32_t> sector_end_nodes(std::uint32_t first_node, std::size_t node_count, int count) {
+  std::vector<std::uint32_t> ends;
+  for (const auto& p : sector_periodic_nodes(first_node, node_count, count)) ends.push_back(p[1]);
+  return ends;
+}
+
+std::vector<std::uint32_t> reflect_hex_mesh(HexMesh& mesh, const Axis& axis, double mirror_theta_rad,
+                                            const std::vector<std::uint32_t>& on_plane) {
+  const std::size_t n = mesh.nodes.size(), h = mesh.hexes.size();
+  constexpr std::uint32_t kNone = UINT32_MAX;
+  std::vector<std::uint32_t> image(n, kNone);
+  for (auto v : on_plane) {
+    if (v >= n || image[v] != kNone)
+      throw GeometryError("reflect: mirror-plane node " + std::to_string(v) + " is out of range or repeated");
+    image[v] = v;
+  }
+  if (2 * n - on_plane.size() > UINT32_MAX) throw GeometryError("reflect: more than 2^32 nodes");
+  const CylindricalFrame frame(axis);
+  const Vec3 ez = axis.direction;
+  const Vec3 m = frame.e_x() * std::cos(mirror_theta_rad) + frame.e_y() * std::sin(mirror_theta_rad);
+  mesh.nodes.reserve(2 * n - on_plane.size());
+  for (std::size_t v = 0; v < n; ++v) {
+    if (image[v] != kNone) continue;
+    const Vec3 d = mesh.nodes[v] - axis.point;
+    const double dz = dot(d, ez);
+    const Vec3 dp = d - ez * dz;
+    image[v] = static_cast<std::uint32_t>(mesh.nodes.size());
+    mesh.nodes.push_back(axis.point + m * (2 * dot(dp, m)) - dp + ez * dz);
+  }
+  mesh.hexes.reserve(2 * h);
+  static constexpr int kMirrorCorner[8] = {0, 3, 2, 1, 4, 7, 6, 5};
+  for (std::size_t e = 0; e < h; ++e) {
+    const Hex src = mesh.hexes[e];
+    Hex x;
+    for (int j = 0; j < 8; ++j) x[j] = image[src[kMirrorCorner[j]]];
+    mesh.hexes.push_back(x);
+  }
+  auto grow = [&](std::vector<std::int32_t>& ids) {
+    if (ids.size() != h) return;
+    ids.resize(2 * h);
+    std::copy(ids.begin(), ids.begin() + h, ids.begin() + h);
+  };
+  grow(mesh.component_ids);
+  grow(mesh.cell_ids);
+  grow(mesh.kind_ids);
+  return image;
+}
+
 }  // namespace symhex

@@ -18,6 +18,9 @@ struct DecomposeOptions {
   /// When lcm(orders) makes M_g more than this times the size-based count, transition
   /// rings are inserted, or (fine intent) decomposition fails naming the orders.
   double max_lcm_ratio = 3.0;
+  /// Sector columns that pass the mirror test are reflected (half a sector plus a reflection,
+  /// group multiplier × 2; docs/emr.md "Reflection"). false: never (the test's internal switch).
+  bool allow_reflection = true;
   ToleranceOptions tolerance;
 };
 

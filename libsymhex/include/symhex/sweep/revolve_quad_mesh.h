@@ -45,4 +45,21 @@ std::size_t pattern_hex_mesh(HexMesh& mesh, int copies, const Axis& axis,
 std::vector<std::array<std::uint32_t, 2>> sector_periodic_nodes(std::uint32_t first_node, std::size_t node_count,
                                                                 int count);
 
+/// Appends the mirror image of the whole of `mesh` in the half-plane θ = `mirror_theta_rad`
+/// about `axis` (the plane through the axis at that angle): a half sector [θ0, θm] becomes the
+/// sector [θ0, 2θm − θ0]. Nodes listed in `on_plane` (on the mirror plane) are shared, not
+/// copied (index arithmetic: no spatial search); every other node gets an image. Hexes are
+/// mirrored with their corners reordered (0 3 2 1 4 7 6 5) so that positive hexes stay
+/// positive; ids are copied. Returns, per node of the input, the id of its image (itself on the
+/// plane), so that periodic pairs of the completed sector are {s, image[s]} for s on the θ0 side.
+/// @throws GeometryError when a listed node is out of range or repeated, or > 2^32 nodes.
+std::vector<std::uint32_t> reflect_hex_mesh(HexMesh& mesh, const Axis& axis, double mirror_theta_rad,
+                                            const std::vector<std::uint32_t>& on_plane);
+
+/// The nodes of an open sector appended by revolve_quad_mesh_phase (count < M) at node id
+/// `first_node` with `node_count` nodes that lie on its end side (node column `count`):
+/// first + u·(count+1) + count per revolved 2D node u (the mirror plane of a half sector).
+/// @throws GeometryError when node_count is not a multiple of count + 1.
+std::vector<std::uint32_t> sector_end_nodes(std::uint32_t first_node, std::size_t node_count, int count);
+
 }  // namespace symhex
