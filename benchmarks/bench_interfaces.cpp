@@ -8,8 +8,10 @@
 // CSV on stdout: case,triangles,contact_triangles,method,seconds,cpu_seconds,peak_mb,baseline_mb,extra_mb,area,note
 // (cpu_seconds: the child's user + system time over the method, getrusage: less sensitive to
 // the load of a shared machine than the wall-clock seconds)
-// Usage: bench_interfaces [--quick | --profile lugs_1e4|lugs_5e4|lugs_2e5]   (--quick: the 1e4 case and
-// engine5 only; --profile: the predicate stage of one case in this process, for perf)
+// Usage: bench_interfaces [--quick | --profile lugs_1e4|lugs_5e4|lugs_2e5|engine5 [nef]]   (--quick: the 1e4
+// case and engine5 only; --profile: the stage of one case in this process, for perf: the predicate path, or
+// with `nef` the default method, predicates + Nef; --dump CASE [nef]: every field of the result, %.17g, for
+// comparing two builds)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
@@ -209,20 +211,60 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
 
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::string(argv[1]) == "--quick";
-  // --profile CASE: only the predicate stage of one lug case, in this process (for perf).
-  if (argc > 2 && std::string(argv[1]) == "--profile") {
+  // --profile CASE [nef]: only the stage of one case, in this process (for perf).
+  // --dump CASE [nef]: the whole result, every double as %.17g (results identical between builds).
+  if (argc > 2 && (std::string(argv[1]) == "--profile" || std::string(argv[1]) == "--dump")) {
+    const bool dump = std::string(argv[1]) == "--dump";
     const std::string c = argv[2];
-    const auto comps = c == "lugs_2e5" ? lug_contact(720, 92) : c == "lugs_1e4" ? lug_contact(180, 18) : lug_contact(360, 46);
+    const bool nef = argc > 3 && std::string(argv[3]) == "nef";
+    const auto comps = c == "engine5"    ? m::build_example("engine5.obj")
+                       : c == "lugs_2e5" ? lug_contact(720, 92)
+                       : c == "lugs_1e4" ? lug_contact(180, 18)
+                                         : lug_contact(360, 46);
     Assembly a;
     a.components = comps;
     const ClassifyResult cls = classify_assembly(a, Axis{});
     const MeridianArrangement arr = build_meridian_arrangement(a, cls.axis, make_meridian_inputs(cls));
     InterfaceOptions po;
-    po.method = InterfaceMethod::kPredicates;
+    po.method = nef ? InterfaceMethod::kNef : InterfaceMethod::kPredicates;
     const double c0 = cpu_now();
     const InterfaceResult r = find_interfaces(a, cls, arr, po);
-    std::printf("%s: predicate stage %.4f cpu s, %lld contact triangles\n", c.c_str(), cpu_now() - c0,
-                static_cast<long long>(r.contact_triangles));
+    double area = 0;
+    for (const auto& i : r.interfaces)
+      if (i.method != "meridian") area += i.area;
+    const double cpu = cpu_now() - c0;
+    if (dump) {
+      std::printf("tolerance %.17g contact_triangles %lld\n", r.contact_tolerance_abs,
+                  static_cast<long long>(r.contact_triangles));
+      for (const auto& i : r.interfaces) {
+        std::printf("interface %d %d %s %s order %d sides %d %d exact %d dev %.17g area %.17g pred %.17g nef %.17g "
+                    "theta0 %.17g gap %d patches %d loops %d imprinted %d %d nef_facets %lld\n",
+                    i.components[0], i.components[1], i.cls.c_str(), i.method.c_str(), i.order, i.side_orders[0],
+                    i.side_orders[1], i.exact ? 1 : 0, i.max_deviation_abs, i.area, i.area_predicates, i.area_nef,
+                    i.theta0_rad, i.theta0_in_gap ? 1 : 0, i.patches_per_sector, i.loops_per_sector,
+                    i.imprinted_faces[0], i.imprinted_faces[1], static_cast<long long>(i.nef_facets));
+        for (int s = 0; s < 2; ++s) {
+          std::printf("  faces%d", s);
+          for (int f : i.faces[s]) std::printf(" %d", f);
+          std::printf("\n");
+        }
+        for (const auto& c : i.imprints) {
+          std::printf("  imprint closed %d cut %d:", c.closed ? 1 : 0, c.on_sector_cut ? 1 : 0);
+          for (const Vec3& v : c.points) std::printf(" %.17g,%.17g,%.17g", v.x, v.y, v.z);
+          std::printf("\n");
+        }
+      }
+      for (const auto& p : r.pieces) {
+        std::printf("piece %d %d %d:", p.interface, p.component, p.triangle);
+        for (const Vec3& v : p.polygon) std::printf(" %.17g,%.17g,%.17g", v.x, v.y, v.z);
+        std::printf("\n");
+      }
+      for (const auto& n : r.notes) std::printf("note %s\n", n.c_str());
+      return 0;
+    }
+    std::printf("%s: %s stage %.4f cpu s (predicates %.4f s, nef %.4f s wall), %lld contact triangles, area %.8g\n",
+                c.c_str(), nef ? "predicates + Nef" : "predicate", cpu, r.seconds_predicates, r.seconds_nef,
+                static_cast<long long>(r.contact_triangles), area);
     return 0;
   }
   std::printf("case,triangles,contact_triangles,method,seconds,cpu_seconds,peak_mb,baseline_mb,extra_mb,area,note\n");

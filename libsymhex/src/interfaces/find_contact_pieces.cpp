@@ -39,15 +39,22 @@ Box make_box(const std::array<Vec3, 3>& p, double grow, std::size_t id) {
   return Box(CGAL::Bbox_3(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]), id);
 }
 
-using Poly2 = std::vector<Vec2>;
+// A small convex polygon on the stack (no allocation per candidate pair): a triangle clipped
+// by three lines has at most 6 vertices; each clip at most doubles the count, so 24 holds
+// any rounding case.
+struct Poly2 {
+  Vec2 p[24];
+  int n = 0;
+  void push_back(const Vec2& q) { p[n++] = q; }
+};
 
 // Keeps the part of `poly` left of the directed line a -> b.
-Poly2 clip_left(const Poly2& poly, Vec2 a, Vec2 b) {
-  Poly2 out;
+void clip_left(const Poly2& poly, Vec2 a, Vec2 b, Poly2& out) {
+  out.n = 0;
   const Vec2 d = b - a;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 p = poly[i], q = poly[(i + 1) % n];
+  const int n = poly.n;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = poly.p[i], q = poly.p[(i + 1) % n];
     const double sp = cross(d, p - a), sq = cross(d, q - a);
     if (sp >= 0) out.push_back(p);
     if ((sp >= 0) != (sq >= 0)) {
@@ -55,12 +62,11 @@ Poly2 clip_left(const Poly2& poly, Vec2 a, Vec2 b) {
       out.push_back(p + (q - p) * t);
     }
   }
-  return out;
 }
 
 double area2(const Poly2& p) {
   double s = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) s += cross(p[i], p[(i + 1) % p.size()]);
+  for (int i = 0; i < p.n; ++i) s += cross(p.p[i], p.p[(i + 1) % p.n]);
   return 0.5 * s;
 }
 
@@ -110,70 +116,94 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
   };
   std::vector<std::pair<std::size_t, std::size_t>> order;
   // Per candidate, once: corners and unit normal (each triangle meets many boxes).
+  // Per candidate, once: corners, unit normal, sagitta, facet angle, and for side A the
+  // frame of its plane with its corners in it (each triangle meets many boxes).
   struct Tri {
     std::array<Vec3, 3> p;
     Vec3 n;
     bool degenerate = false;
     double sagitta = 0, angle = 0;
+    Frame2 f;
+    Vec2 q[3];
   };
-  auto prepare = [&](const ContactSide& s) {
+  auto prepare = [&](const ContactSide& s, bool frame) {
     std::vector<Tri> out(s.triangles.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
-      out[i].p = corners(*s.mesh, s.triangles[i]);
-      const Vec3 raw = cross(out[i].p[1] - out[i].p[0], out[i].p[2] - out[i].p[0]);
-      out[i].degenerate = squared_norm(raw) == 0;
-      if (!out[i].degenerate) out[i].n = normalized(raw);
-      out[i].sagitta = sagitta(s, i);
-      out[i].angle = facet_angle(s, i);
+      Tri& t = out[i];
+      t.p = corners(*s.mesh, s.triangles[i]);
+      const Vec3 raw = cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
+      t.degenerate = squared_norm(raw) == 0;
+      if (!t.degenerate) t.n = normalized(raw);
+      t.sagitta = sagitta(s, i);
+      t.angle = facet_angle(s, i);
+      if (frame && !t.degenerate) {
+        t.f.o = t.p[0];
+        t.f.n = t.n;
+        t.f.u = normalized(t.p[1] - t.p[0]);
+        t.f.v = cross(t.n, t.f.u);
+        for (int k = 0; k < 3; ++k) t.q[k] = t.f.to2(t.p[k]);
+      }
     }
     return out;
   };
-  const std::vector<Tri> tris_a = prepare(a), tris_b = prepare(b);
+  const std::vector<Tri> tris_a = prepare(a, true), tris_b = prepare(b, false);
+  double last_ntol = -1, last_cos = 2;
   auto test_pair = [&](std::size_t ia, std::size_t ib) {
+    const Tri& A = tris_a[ia];
+    const Tri& B = tris_b[ib];
+    if (A.degenerate || B.degenerate) return;
     const std::int32_t ta = a.triangles[ia], tb = b.triangles[ib];
-    if (tris_a[ia].degenerate || tris_b[ib].degenerate) return;
-    const auto& pa = tris_a[ia].p;
-    const auto& pb = tris_b[ib].p;
-    const Vec3 na = tris_a[ia].n, nb = tris_b[ib].n;
+    const auto& pa = A.p;
+    const auto& pb = B.p;
+    const Vec3 na = A.n, nb = B.n;
     const double d = dot(na, nb);
-    const double ntol =
-        std::clamp(0.5 * (tris_a[ia].angle + tris_b[ib].angle), params.min_normal_rad, params.max_normal_rad);
-    const double tol = params.contact_abs + tris_a[ia].sagitta + tris_b[ib].sagitta;
     // Pairs that are no contact are left to find_crossings (interpenetration, whole meshes).
-    if (d >= 0 || std::acos(std::clamp(-d, -1.0, 1.0)) > ntol) return;
-    Frame2 f;
-    f.o = pa[0];
-    f.n = na;
-    f.u = normalized(pa[1] - pa[0]);
-    f.v = cross(na, f.u);
-    Poly2 poly = {f.to2(pb[0]), f.to2(pb[2]), f.to2(pb[1])};  // reversed: tB faces the other way
-    if (area2(poly) < 0) std::reverse(poly.begin(), poly.end());
-    const Vec2 q0 = f.to2(pa[0]), q1 = f.to2(pa[1]), q2 = f.to2(pa[2]);
-    poly = clip_left(poly, q0, q1);
-    if (poly.size() >= 3) poly = clip_left(poly, q1, q2);
-    if (poly.size() >= 3) poly = clip_left(poly, q2, q0);
-    if (poly.size() < 3) return;
-    const double area = area2(poly);
+    if (d >= 0) return;
+    const double ntol = std::clamp(0.5 * (A.angle + B.angle), params.min_normal_rad, params.max_normal_rad);
+    // acos(-d) > ntol, decided without acos when -d is clearly on one side of cos(ntol) (a
+    // 1e-9 margin, far beyond the rounding of either); cos(ntol) is memoised, since
+    // neighbouring pairs mostly share their tolerance.
+    if (ntol != last_ntol) {
+      last_ntol = ntol;
+      last_cos = std::cos(ntol);
+    }
+    if (-d < last_cos - 1e-9) return;
+    if (-d <= last_cos + 1e-9 && std::acos(std::clamp(-d, -1.0, 1.0)) > ntol) return;
+    const double tol = params.contact_abs + A.sagitta + B.sagitta;
+    const Frame2& f = A.f;
+    Poly2 poly, clipped;
+    poly.push_back(f.to2(pb[0]));  // reversed: tB faces the other way
+    poly.push_back(f.to2(pb[2]));
+    poly.push_back(f.to2(pb[1]));
+    if (area2(poly) < 0) std::swap(poly.p[0], poly.p[2]);
+    clip_left(poly, A.q[0], A.q[1], clipped);
+    if (clipped.n < 3) return;
+    clip_left(clipped, A.q[1], A.q[2], poly);
+    if (poly.n < 3) return;
+    clip_left(poly, A.q[2], A.q[0], clipped);
+    if (clipped.n < 3) return;
+    const double area = area2(clipped);
     if (area <= params.min_piece_area) return;
+    // Distance to tB's plane measured along tA's normal (tolerant contacts are near-parallel);
+    // a pair beyond tol is no contact whether or not it is exact (an exactly coplanar pair has
+    // it at rounding level), so it is rejected before any allocation.
+    const double along = -d;  // cos of the angle between na and -nb
+    Vec3 pts[24];
+    double ts[24];
+    double dev = 0;
+    for (int k = 0; k < clipped.n; ++k) {
+      pts[k] = f.to3(clipped.p[k]);
+      ts[k] = dot(pts[k] - pb[0], nb) / along;
+      dev = std::max(dev, std::fabs(ts[k]));
+    }
+    if (dev > tol) return;
     RawPiece piece;
     piece.ta = ta;
     piece.tb = tb;
     piece.area = area;
-    piece.polygon.reserve(poly.size());
-    piece.polygon_b.reserve(poly.size());
-    for (const Vec2& q : poly) piece.polygon.push_back(f.to3(q));
-    double dev = 0;
-    for (const Vec3& p : piece.polygon) {
-      // Distance to tB's plane measured along tA's normal (tolerant contacts are near-parallel).
-      const double s = dot(p - pb[0], nb);
-      const double along = -d;  // cos of the angle between na and -nb
-      const double t = s / along;
-      dev = std::max(dev, std::fabs(t));
-      piece.polygon_b.push_back(p + na * t);
-    }
-    // An exactly coplanar pair has dev at rounding level (far below tol): a pair beyond tol
-    // is no contact whether or not it is exact.
-    if (dev > tol) return;
+    piece.polygon.assign(pts, pts + clipped.n);
+    piece.polygon_b.reserve(clipped.n);
+    for (int k = 0; k < clipped.n; ++k) piece.polygon_b.push_back(pts[k] + na * ts[k]);
     const auto& trib = b.mesh->triangles[tb];
     bool exact = true;
     for (int k = 0; k < 3 && exact; ++k) exact = vertex_on_plane(ta, pa, trib[k], pb[k]);
@@ -194,15 +224,18 @@ PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, 
   return result;
 }
 
-std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const TriangleMesh& a, const TriangleMesh& b,
+std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const TriangleMesh& a,
+                                                                  const std::vector<std::int32_t>& candidates_a,
+                                                                  const TriangleMesh& b,
+                                                                  const std::vector<std::int32_t>& candidates_b,
                                                                   double contact_abs) {
   std::vector<std::pair<std::int32_t, std::int32_t>> out;
-  if (a.triangles.empty() || b.triangles.empty()) return out;
+  if (candidates_a.empty() || candidates_b.empty()) return out;
   std::vector<Box> boxes_a, boxes_b;
-  boxes_a.reserve(a.triangles.size());
-  boxes_b.reserve(b.triangles.size());
-  for (std::size_t t = 0; t < a.triangles.size(); ++t) boxes_a.push_back(make_box(corners(a, static_cast<std::int32_t>(t)), 0, t));
-  for (std::size_t t = 0; t < b.triangles.size(); ++t) boxes_b.push_back(make_box(corners(b, static_cast<std::int32_t>(t)), 0, t));
+  boxes_a.reserve(candidates_a.size());
+  boxes_b.reserve(candidates_b.size());
+  for (const std::int32_t t : candidates_a) boxes_a.push_back(make_box(corners(a, t), 0, static_cast<std::size_t>(t)));
+  for (const std::int32_t t : candidates_b) boxes_b.push_back(make_box(corners(b, t), 0, static_cast<std::size_t>(t)));
   const K::Do_intersect_3 do_intersect;
   // Two triangles cross only if each has vertices strictly on both sides of the other's
   // plane, and only one reaching through deeper than the tolerance can witness a

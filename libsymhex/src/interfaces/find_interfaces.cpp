@@ -207,7 +207,17 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
           meet = boxes[i].min[k] <= boxes[j].max[k] + tol && boxes[j].min[k] <= boxes[i].max[k] + tol;
         if (!meet) continue;
         const TriangleMesh &ma = assembly.components[i].mesh, &mb = assembly.components[j].mesh;
-        const auto crossings = detail::find_crossings(ma, mb, tol);
+        // Only a triangle whose (r, z) extent reaches the other's (r, z) box can meet it.
+        auto reaching = [&](std::size_t c, const double* box) {
+          std::vector<std::int32_t> out;
+          const TriangleExtents& e = ext[c];
+          for (std::size_t t = 0; t < e.r_min.size(); ++t)
+            if (e.r_max[t] >= box[0] - tol && e.r_min[t] <= box[1] + tol && e.z_max[t] >= box[2] - tol &&
+                e.z_min[t] <= box[3] + tol)
+              out.push_back(static_cast<std::int32_t>(t));
+          return out;
+        };
+        const auto crossings = detail::find_crossings(ma, reaching(i, ext[j].box), mb, reaching(j, ext[i].box), tol);
         if (crossings.empty()) continue;
         std::vector<double> allowance;
         allowance.reserve(crossings.size());
@@ -532,6 +542,32 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
       nz.theta0 = in.theta0_rad;
       nz.alpha = sector_order > 1 ? period : 2 * M_PI;
       const double margin = 2 * tol;
+      // The prism's angle: the master pieces' angular extent, widened by the margin's angle at
+      // their smallest radius, within the sector (pieces reaching the cut keep the sector's
+      // side; a contact surrounding the axis keeps the whole turn). Nef's cost goes with the
+      // facets inside the prism, and a lug's tip covers half of its sector.
+      if (mr0 > margin) {
+        const double widen = margin / mr0;
+        const double base = sector_order > 1 ? in.theta0_rad : frame.to_cylindrical(master[0][0]).theta;
+        double lo = 1e300, hi = -1e300;
+        for (const auto& poly : master)
+          for (const Vec3& v : poly) {
+            const double rel = wrap_pi(frame.to_cylindrical(v).theta - base);
+            lo = std::min(lo, rel);
+            hi = std::max(hi, rel);
+          }
+        if (sector_order > 1) {
+          lo = std::max(0.0, lo - widen);
+          hi = std::min(period, hi + widen);
+        } else {
+          lo -= widen;
+          hi += widen;
+        }
+        if (hi - lo < M_PI - 1e-9 && (sector_order > 1 || hi - lo < M_PI / 2)) {
+          nz.theta0 = base + lo;
+          nz.alpha = hi - lo;
+        }
+      }
       nz.r0 = std::max(0.0, mr0 - margin);
       nz.r1 = mr1 + margin;
       nz.z0 = mz0 - margin;

@@ -49,15 +49,20 @@ struct RawPiece {
 };
 
 struct PredicateResult {
-  std::vector<RawPiece> pieces;  ///< interpenetration is find_crossings' (whole meshes)
+  std::vector<RawPiece> pieces;  ///< interpenetration is find_crossings' (whole meshes, (r, z) filtered)
 };
 
 /// The predicate path on one zone (box_intersection_d + exact coplanarity + tolerant test).
 PredicateResult find_contact_pieces(const ContactSide& a, const ContactSide& b, const PredicateParams& params);
 
-/// Triangle pairs (ta, tb) of two whole meshes that cross transversally with one reaching
-/// through the other's plane deeper than contact_abs (candidates for an interpenetration).
-std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const TriangleMesh& a, const TriangleMesh& b,
+/// Triangle pairs (ta, tb), ta among candidates_a and tb among candidates_b, that cross
+/// transversally with one reaching through the other's plane deeper than contact_abs
+/// (candidates for an interpenetration), sorted. The candidates are the triangles whose (r, z)
+/// extent reaches the other mesh's (r, z) box: no other triangle can meet the other mesh.
+std::vector<std::pair<std::int32_t, std::int32_t>> find_crossings(const TriangleMesh& a,
+                                                                  const std::vector<std::int32_t>& candidates_a,
+                                                                  const TriangleMesh& b,
+                                                                  const std::vector<std::int32_t>& candidates_b,
                                                                   double contact_abs);
 
 struct Penetration {
