@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "decompose/decompose_detail.h"
+#include "meridian/profile_chains.h"
 
 namespace symhex::detail {
 
@@ -84,14 +85,6 @@ struct BoxGrid {
  private:
   double rmax_ = 0, zmax_ = 0;
 };
-
-double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double l2 = dot(d, d);
-  double t = l2 > 0 ? dot(p - a, d) / l2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  return norm(p - (a + d * t));
-}
 
 /// A component's triangles in the axis frame, binned by their z range (a z-section visits one bin).
 struct FrameTriangles {
