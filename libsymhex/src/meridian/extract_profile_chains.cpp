@@ -46,6 +46,72 @@ namespace {
 
 double wrap_angle(double a) { return std::remainder(a, 2 * M_PI); }
 
+/// Turns sharper than 150° between consecutive segments (a chain that doubles back).
+std::size_t count_chain_reversals(const std::vector<Vec2>& p) {
+  std::size_t n = 0;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Vec2 a = p[i] - p[i - 1], b = p[i + 1] - p[i];
+    const double la = norm(a), lb = norm(b);
+    if (la > 0 && lb > 0 && dot(a, b) < -0.8660254037844386 * la * lb) ++n;
+  }
+  return n;
+}
+
+/// The chain through `pts` (ordered by their distance `dist` along the meridian) without
+/// reversals. Vertices of an unstructured tessellation of a surface of revolution (gmsh's
+/// spheres, shrouds) sit at every meridian position, so ordering them by their image distance
+/// from the start interleaves neighbours whose order along the meridian differs by less than
+/// the distance's error: the chain zigzags (Ball_02's sphere: 11,857 points, 8,946 reversals)
+/// with steps above the local tolerance, which the simplification keeps. Kept instead: the
+/// points whose distance exceeds the last kept one's by at least `step`, doubled from the
+/// local tolerance until the simplified chain has no reversal (ends always kept). A step below
+/// the tessellation's meridional spacing drops no shape; faces whose chain does not reverse
+/// (structured revolutions) never come here.
+std::vector<Vec2> make_monotone_chain(const std::vector<Vec2>& pts, const std::vector<double>& dist, double tol,
+                                      double simplify_tol) {
+  const double range = dist.back() - dist.front();
+  // The images' scatter across the meridian (an axis found within its tolerance tilts a flat
+  // face's image into a band: laufrad's bottom disc z = -25 spans ±0.03 at r 655): the median
+  // over runs of 9 consecutive points of their largest distance from their principal line.
+  std::vector<double> spread;
+  for (std::size_t i = 0; i + 9 <= pts.size(); i += 9) {
+    Vec2 m{0, 0};
+    for (std::size_t k = i; k < i + 9; ++k) m = m + pts[k] * (1.0 / 9);
+    double sxx = 0, sxy = 0, syy = 0;
+    for (std::size_t k = i; k < i + 9; ++k) {
+      const Vec2 d = pts[k] - m;
+      sxx += d.x * d.x;
+      sxy += d.x * d.y;
+      syy += d.y * d.y;
+    }
+    const double phi = 0.5 * std::atan2(2 * sxy, sxx - syy);
+    const Vec2 n{-std::sin(phi), std::cos(phi)};
+    double worst = 0;
+    for (std::size_t k = i; k < i + 9; ++k) worst = std::max(worst, std::abs(dot(pts[k] - m, n)));
+    spread.push_back(worst);
+  }
+  if (!spread.empty()) {
+    std::nth_element(spread.begin(), spread.begin() + spread.size() / 2, spread.end());
+    const double scatter = spread[spread.size() / 2];
+    tol = std::max(tol, scatter);
+    simplify_tol = std::max(simplify_tol, 2 * scatter);
+  }
+  std::vector<Vec2> best;
+  for (double step = std::max(tol, 1e-12 * range); ; step *= 2) {
+    std::vector<Vec2> kept{pts.front()};
+    double last = dist.front();
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i)
+      if (dist[i] - last >= step && dist.back() - dist[i] >= step) {
+        kept.push_back(pts[i]);
+        last = dist[i];
+      }
+    kept.push_back(pts.back());
+    best = simplify_polyline(kept, simplify_tol);
+    if (count_chain_reversals(best) == 0 || step > 0.05 * range) break;
+  }
+  return best;
+}
+
 struct Loop {
   std::vector<std::uint32_t> vertices;
   double winding = 0;
@@ -211,23 +277,27 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
     std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return dist[a] < dist[b]; });
 
     std::vector<Vec2> pts;
-    if (start_circle >= 0) pts.push_back(loops[start_circle].mean);
+    std::vector<double> pdist;  // each point's distance from the start (for make_monotone_chain)
+    if (start_circle >= 0) { pts.push_back(loops[start_circle].mean); pdist.push_back(0); }
     std::vector<char> on_end(n, 0), on_start(n, 0);
     if (start_circle >= 0) for (auto v : loops[start_circle].vertices) on_start[local[v]] = 1;
     if (end_circle >= 0) for (auto v : loops[end_circle].vertices) on_end[local[v]] = 1;
     for (std::uint32_t li : order)
-      if (!on_start[li] && !on_end[li]) pts.push_back(img[verts[li]]);
-    if (end_circle >= 0) pts.push_back(loops[end_circle].mean);
+      if (!on_start[li] && !on_end[li]) { pts.push_back(img[verts[li]]); pdist.push_back(dist[li]); }
+    if (end_circle >= 0) {
+      pts.push_back(loops[end_circle].mean);
+      pdist.push_back(pdist.empty() ? 0 : pdist.back());
+    }
     // A face covering the axis reaches it at its ends without a circle: the extreme vertex
     // (a pole) goes onto the axis when it is within the tolerance of it, else a point on the
     // axis closes the chain.
     if (covers_axis && start_circle < 0) {
       if (pts.front().x <= axis_tol) pts.front().x = 0;
-      else pts.insert(pts.begin(), Vec2{0.0, pts.front().y});
+      else { pts.insert(pts.begin(), Vec2{0.0, pts.front().y}); pdist.insert(pdist.begin(), pdist.front()); }
     }
     if (covers_axis && end_circle < 0) {
       if (pts.back().x <= axis_tol) pts.back().x = 0;
-      else pts.push_back({0.0, pts.back().y});
+      else { pts.push_back({0.0, pts.back().y}); pdist.push_back(pdist.back()); }
     }
 
     // Orient the chain with the material on its left: the face's outward normals, taken in
@@ -244,12 +314,20 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
       const Vec2 d = pts[i + 1] - pts[i];
       side += dot(Vec2{d.y, -d.x}, outward);
     }
-    if (side < 0) std::reverse(pts.begin(), pts.end());
+    if (side < 0) {
+      std::reverse(pts.begin(), pts.end());
+      std::reverse(pdist.begin(), pdist.end());
+      for (double& d : pdist) d = -d;
+    }
+    // The chain as ordered, unless it doubles back (then the monotone chain through it).
+    std::vector<Vec2> simplified = simplify_polyline(pts, simplify_factor * tol);
+    if (pts.size() >= 3 && count_chain_reversals(simplified) > 0)
+      simplified = make_monotone_chain(pts, pdist, tol, simplify_factor * tol);
 
     ProfileChain chain;
     chain.component = component;
     chain.face = face;
-    chain.points = simplify_polyline(pts, simplify_factor * tol);
+    chain.points = std::move(simplified);
     chain.tolerance_abs = tol;
     chain.face_area = area;
     double revolved = 0;
