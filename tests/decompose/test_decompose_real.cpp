@@ -102,15 +102,81 @@ TEST_CASE("turbo3d impeller: the blades are one master plus 8 rotations, the twi
   CHECK(residual > 0);
   // The blade column extends through the hub (interfaces do not stop it), so both are residual.
   CHECK(r.emr.volume_fractions.residual > 0.99);
-  // t3d_impeller_03, the box artefact below the contact tolerance, gets no cell, and says so.
+  // t3d_impeller_03, the box artefact about the size of the contact tolerance, is never left out
+  // silently: it gets a cell or is the one component named in a "has no cell" warning (with the
+  // monotone profile chains of the hub, 1,010 -> 115 points, its footprint is no longer dropped
+  // as a sliver and it gets a cell).
   std::size_t no_cell = 0;
-  bool named = false;
+  bool named = false, box_has_cell = false;
   for (const auto& w : r.emr.warnings)
     if (w.find("has no cell") != std::string::npos) {
       ++no_cell;
       named = named || w.find("'t3d_impeller_03'") != std::string::npos;
     }
-  CHECK(no_cell == 1);
-  CHECK(named);
+  for (const auto& c : r.emr.cells) box_has_cell = box_has_cell || r.assembly.components[c.component].name == "t3d_impeller_03";
+  CHECK(no_cell <= 1);
+  CHECK(named != box_has_cell);
+  check_volume_accounting(r);
+}
+
+namespace {
+std::size_t count_kind(const Emr& e, CellKind k) {
+  std::size_t n = 0;
+  for (const auto& c : e.cells) n += c.kind == k;
+  return n;
+}
+bool has_warning(const Emr& e, const std::string& a, const std::string& b) {
+  for (const auto& w : e.warnings)
+    if (w.find(a) != std::string::npos && w.find(b) != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+// laufrad (C14 fan wheel): the blades' walls are parallel to the axis (deviation from e_z
+// 0.0006), so their footprint is an axial C14 column r 480-655, z -3..397, from the back disc to
+// the curved shroud. The column is an (r, z) box; the shroud's curved profile runs through it
+// (the strip cannot be widened: a free surface would pass through the column) and cuts the box's
+// material into pieces that do not reach both linking sides r = const: not four-sided, so the
+// whole blade column is residual, with a warning. An oblique one-to-one sweep between the disc
+// and the shroud (caps on both, linking sides on the passage's inlet and outlet) would mesh it;
+// the decomposition builds columns as (r, z) boxes only. Before the monotone profile chains the
+// meridian stage did not finish within minutes (a 4,203-point chain with 3,043 reversals).
+TEST_CASE("laufrad impeller: the blades are an axial C14 column between disc and curved shroud, left residual", "[decompose][real][slow]") {
+  const Run r = decompose_files({"laufrad_impeller/laufrad.stl"});
+  print_fractions("laufrad_impeller", r.emr);
+  REQUIRE(r.emr.columns.size() == 1);
+  const auto& col = r.emr.columns[0];
+  CHECK(col.order == 14);
+  CHECK(col.sweep == SweepKind::kAxial);
+  CHECK(col.strip_lo == Approx(480).margin(5));
+  CHECK(col.strip_hi == Approx(655).margin(5));
+  CHECK(count_kind(r.emr, CellKind::kRevolve) == 1);
+  CHECK(count_kind(r.emr, CellKind::kSector) == 0);
+  CHECK(count_kind(r.emr, CellKind::kResidual) == col.segments.size());
+  CHECK(col.segments.size() <= 40);
+  CHECK(has_warning(r.emr, "column 0 left as residual", "does not reach both linking sides"));
+  CHECK(has_warning(r.emr, "residual cell", "'laufrad'"));
+  // The hub inside r 480 is revolved (3 %), the blade passage with disc and shroud residual.
+  CHECK(r.emr.volume_fractions.residual > 0.9);
+  CHECK(r.emr.volume_fractions.residual < 0.99);
+  CHECK(r.emr.graph.regions.size() <= 100);
+  check_volume_accounting(r);
+}
+
+// kurbelwelle (crankshaft, no symmetry about the journals' axis): its webs and pins are order-1
+// footprints, twisted or not four-sided, so every column is residual and covers the journals too.
+// Before the monotone profile chains the webs' zigzagging chains (1,221 points, 646 reversals)
+// diced the footprints into 3,584 regions (3,155 residual cells, 15.3 M facet pieces in the
+// volume accounting, 77 s CPU); now 22 regions.
+TEST_CASE("kurbelwelle crankshaft: residual, with its fraction, in a bounded number of cells", "[decompose][real]") {
+  const Run r = decompose_files({"kurbelwelle_crankshaft/Kurbelwelle.stl"});
+  print_fractions("kurbelwelle_crankshaft", r.emr);
+  CHECK(r.emr.graph.regions.size() <= 60);
+  CHECK(r.emr.cells.size() <= 40);
+  CHECK(count_kind(r.emr, CellKind::kResidual) >= 1);
+  CHECK(count_kind(r.emr, CellKind::kSector) == 0);
+  CHECK(r.emr.volume_fractions.residual > 0.99);
+  CHECK(has_warning(r.emr, "residual cell", "'Kurbelwelle'"));
+  CHECK(has_warning(r.emr, "is twisted", "'Kurbelwelle'"));
   check_volume_accounting(r);
 }
