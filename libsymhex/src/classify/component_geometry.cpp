@@ -3,15 +3,11 @@
 #include <cstring>
 
 #include "classify/classify_detail.h"
+#include "symhex/core/angles.h"
 
 namespace symhex::detail {
 
-double wrap_angle(double a) {
-  a = std::fmod(a, 2 * M_PI);
-  if (a <= -M_PI) a += 2 * M_PI;
-  if (a > M_PI) a -= 2 * M_PI;
-  return a;
-}
+double wrap_angle(double a) { return wrap_angle_pi(a); }
 
 namespace {
 

@@ -10,16 +10,11 @@
 
 #include "decompose/decompose_detail.h"
 #include "meridian/profile_chains.h"
+#include "symhex/core/angles.h"
 #include "symhex/core/axis.h"
 
 namespace symhex {
 namespace {
-
-double wrap_pi(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
 
 // A cell's regions as closed (r, z) polygons (outer loops and holes).
 struct RegionShape {
@@ -158,7 +153,7 @@ std::vector<std::string> attach_imprints(Emr& emr, const InterfaceResult& interf
             double lo = 0, hi = 0, slack = 0;
             for (const Vec3& p : pts) {
               const Cylindrical c = frame.to_cylindrical(p);
-              const double d = wrap_pi(c.theta - t_first);
+              const double d = wrap_angle_pi(c.theta - t_first);
               lo = std::min(lo, d);
               hi = std::max(hi, d);
               if (c.r > tol) slack = std::max(slack, tol / c.r);
@@ -195,7 +190,7 @@ std::vector<std::string> attach_imprints(Emr& emr, const InterfaceResult& interf
                 if (u0 < 0) u0 += 2 * M_PI;
                 u[0] = u0;
                 for (std::size_t q = 1; q < walk.size(); ++q)
-                  u[q] = u[q - 1] + wrap_pi(frame.to_cylindrical(walk[q]).theta - frame.to_cylindrical(walk[q - 1]).theta);
+                  u[q] = u[q - 1] + wrap_angle_pi(frame.to_cylindrical(walk[q]).theta - frame.to_cylindrical(walk[q - 1]).theta);
               }
               auto cell_of = [&](double x) { return static_cast<long>(std::floor(x / sector)); };
               const Vec3 o = emr.axis.point;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "interfaces/interfaces_detail.h"
+#include "symhex/core/angles.h"
 #include "symhex/core/axis.h"
 #include "symhex/core/error.h"
 
@@ -36,12 +37,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double wrap_pi(double a) {
-  while (a > M_PI) a -= 2 * M_PI;
-  while (a <= -M_PI) a += 2 * M_PI;
-  return a;
-}
-
 // Per-triangle cylindrical extents of one component.
 struct TriangleExtents {
   std::vector<double> r_min, r_max, z_min, z_max, th_lo, span;  // span ≥ 2π: surrounds the axis
@@ -53,7 +48,7 @@ void angular_interval(const std::vector<Vec2>& xy, double& lo, double& span) {
   const double base = std::atan2(xy[0].y, xy[0].x);
   double mn = 0, mx = 0;
   for (std::size_t i = 1; i < xy.size(); ++i) {
-    const double d = wrap_pi(std::atan2(xy[i].y, xy[i].x) - base);
+    const double d = wrap_angle_pi(std::atan2(xy[i].y, xy[i].x) - base);
     mn = std::min(mn, d);
     mx = std::max(mx, d);
   }
@@ -552,7 +547,7 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
         double lo = 1e300, hi = -1e300;
         for (const auto& poly : master)
           for (const Vec3& v : poly) {
-            const double rel = wrap_pi(frame.to_cylindrical(v).theta - base);
+            const double rel = wrap_angle_pi(frame.to_cylindrical(v).theta - base);
             lo = std::min(lo, rel);
             hi = std::max(hi, rel);
           }

@@ -6,6 +6,7 @@
 
 #include "meridian/mesh_adjacency.h"
 #include "meridian/profile_chains.h"
+#include "symhex/core/angles.h"
 
 namespace symhex::detail {
 
@@ -43,8 +44,6 @@ std::vector<Vec2> simplify_polyline(const std::vector<Vec2>& pts, double tol) {
 }
 
 namespace {
-
-double wrap_angle(double a) { return std::remainder(a, 2 * M_PI); }
 
 /// Turns sharper than 150° between consecutive segments (a chain that doubles back).
 std::size_t count_chain_reversals(const std::vector<Vec2>& p) {
@@ -195,7 +194,7 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
       while (it != boundary.end()) {
         const std::uint32_t next = it->second;
         loop.vertices.push_back(cur);
-        loop.winding += wrap_angle(theta[next] - theta[cur]);
+        loop.winding += wrap_angle_pi(theta[next] - theta[cur]);
         boundary.erase(it);
         cur = next;
         if (cur == start) break;
