@@ -180,3 +180,29 @@ TEST_CASE("kurbelwelle crankshaft: residual, with its fraction, in a bounded num
   CHECK(has_warning(r.emr, "is twisted", "'Kurbelwelle'"));
   check_volume_accounting(r);
 }
+
+// mcad_spur_gear (30 straight teeth, 6 lightening holes): two axial sector columns, the holes'
+// C6 (r 9.5-18.6, z 0-6, the web) and the teeth's C30 (r 23.1-26.7, z 0-10), nothing residual.
+// (symhex mesh leaves both out for now: the holes' loops touch the master sector's boundary, the
+// teeth reach the free tip circle: the known gap of free linking sides with walls.)
+TEST_CASE("mcad spur gear: a C6 column for the holes and a C30 column for the straight teeth", "[decompose][real]") {
+  const Run r = decompose_files({"mcad_spur_gear/spur_gear.stl"});
+  print_fractions("mcad_spur_gear", r.emr);
+  REQUIRE(r.emr.columns.size() == 2);
+  std::vector<int> orders;
+  for (const auto& c : r.emr.columns) {
+    orders.push_back(c.order);
+    CHECK(c.sweep == SweepKind::kAxial);
+  }
+  std::sort(orders.begin(), orders.end());
+  CHECK(orders == std::vector<int>{6, 30});
+  for (const auto& c : r.emr.columns)
+    if (c.order == 30) {
+      CHECK(c.strip_lo == Approx(23.1).margin(0.5));
+      CHECK(c.strip_hi == Approx(26.67).margin(0.1));
+    }
+  CHECK(count_kind(r.emr, CellKind::kSector) == 2);
+  CHECK(count_kind(r.emr, CellKind::kResidual) == 0);
+  CHECK(r.emr.volume_fractions.residual == 0);
+  check_volume_accounting(r);
+}
