@@ -176,7 +176,9 @@ QuadMeshInput make_polygon_input(const std::vector<Vec2>& outer, const std::vect
   return in;
 }
 
-QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions& options) {
+namespace {
+
+QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOptions& options) {
   if (!(in.size > 0) || !std::isfinite(in.size)) throw InputError("quadmesh: size must be a positive number");
   const int np = static_cast<int>(in.points.size());
   const int nc = static_cast<int>(in.curves.size());
@@ -729,8 +731,7 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
       const double h = rg.size > 0 ? rg.size : in.size;
       std::vector<Quad> fq;
       try {
-        fq = detail::mesh_free_region(nodes, boundary, h);
-        detail::smooth_quads(nodes, fq, static_cast<std::uint32_t>(node_mark), options.smoothing_iterations);
+        fq = detail::mesh_free_region_best(nodes, boundary, h, options.smoothing_iterations, 20000);
       } catch (const GeometryError& e) {
         if (best <= 0) throw GeometryError("quadmesh: " + region_name(in, r) + ": " + e.what());
         fq.clear();
@@ -767,6 +768,67 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
   }
   res.quality = measure_quad_quality(res.mesh);
   return res;
+}
+
+// Free regions below the 0.5 target, by index.
+std::vector<std::size_t> find_poor_free_regions(const QuadMeshResult& res) {
+  std::vector<std::size_t> poor;
+  for (std::size_t r = 0; r < res.regions.size(); ++r)
+    if (res.regions[r].method == "free" && res.regions[r].min_scaled_jacobian < 0.5) poor.push_back(r);
+  return poor;
+}
+
+bool is_better(const QuadQuality& a, const QuadQuality& b) {
+  return a.min_scaled_jacobian > b.min_scaled_jacobian ||
+         (a.min_scaled_jacobian == b.min_scaled_jacobian && a.share_ge_0_5 > b.share_ge_0_5);
+}
+
+}  // namespace
+
+QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions& options) {
+  QuadMeshResult best = mesh_quad_regions_once(in, options);
+  // Interval choice near short boundary edges: a coarse free region (few nodes per loop,
+  // prescribed spacing much coarser than its size) is sensitive to its free loops' counts
+  // and its lattice. Retry with the poor free regions' sizes (and their own free curves')
+  // scaled, in a fixed order; keep the best whole mesh (min SJ, then share >= 0.5).
+  const std::vector<std::size_t> poor = find_poor_free_regions(best);
+  if (poor.empty() || best.mesh.quads.size() > options.max_retry_quads) return best;
+  // Only the poor regions' interiors and their own loops change: a curve used by any
+  // other region keeps its count (it is pinned to its size in the original input), and
+  // only closed curves (hole loops) and curves used by poor regions alone are rescaled.
+  std::vector<int> uses(in.curves.size(), 0), poor_uses(in.curves.size(), 0);
+  std::vector<double> region_min_size(in.curves.size(), 0.0);
+  std::vector<char> is_poor(in.regions.size(), 0);
+  for (std::size_t r : poor) is_poor[r] = 1;
+  for (std::size_t r = 0; r < in.regions.size(); ++r)
+    for (const auto& loop : in.regions[r].loops)
+      for (const CurveRef& ref : loop) {
+        const std::size_t c = static_cast<std::size_t>(ref.curve);
+        ++uses[c];
+        poor_uses[c] += is_poor[r];
+        const double rs = in.regions[r].size;
+        if (rs > 0) region_min_size[c] = region_min_size[c] > 0 ? std::min(region_min_size[c], rs) : rs;
+      }
+  for (double factor : {0.8, 0.65, 1.25, 0.5}) {
+    QuadMeshInput v = in;
+    for (std::size_t c = 0; c < v.curves.size(); ++c) {
+      Curve& cv = v.curves[c];
+      if (!poor_uses[c] || cv.mode != CurveMode::kFree) continue;
+      const double own = cv.size > 0 ? cv.size : region_min_size[c] > 0 ? region_min_size[c] : in.size;
+      const bool rescale = cv.start == cv.end || poor_uses[c] == uses[c];
+      cv.size = rescale ? own * factor : own;
+    }
+    for (std::size_t r : poor) v.regions[r].size = factor * (in.regions[r].size > 0 ? in.regions[r].size : in.size);
+    QuadMeshResult r;
+    try {
+      r = mesh_quad_regions_once(v, options);
+    } catch (const Error&) {
+      continue;
+    }
+    if (is_better(r.quality, best.quality)) best = std::move(r);
+    if (find_poor_free_regions(best).empty()) break;
+  }
+  return best;
 }
 
 }  // namespace symhex

@@ -39,10 +39,30 @@ bool mesh_submapped_region(std::vector<Vec2>& nodes, const std::vector<std::vect
 bool mesh_axis_ogrid(std::vector<Vec2>& nodes, const std::vector<std::uint32_t>& loop, int axis_start, int axis_edges,
                      std::vector<Quad>& quads);
 
+// A variant of the free mesher's choices (the candidates tried on a poor region): which
+// loops take the other parity offset (bit l flips loop l: its skipped nodes become triangle
+// vertices and vice versa), the interior lattice spacing relative to 2·size, and a lattice
+// shifted by (1/4, 1/2) of its cell.
+struct FreeMeshVariant {
+  std::uint32_t flip_loops = 0;
+  double lattice_scale = 1.0;
+  bool lattice_shift = false;
+  /// Merge adjacent triangles into quads (best first, merged scaled Jacobian at least
+  /// recombine_min_sj) and split those into 4 quads; the rest into 3.
+  bool recombine = false;
+  double recombine_min_sj = 0.35;
+};
+
 // All-quad mesh of any region whose loops all have an even node count: CDT on every
 // other boundary node, 3 quads per triangle. Throws GeometryError when the coarse
 // boundary would cross itself.
-std::vector<Quad> mesh_free_region(std::vector<Vec2>& nodes, const RegionBoundary& boundary, double size);
+std::vector<Quad> mesh_free_region(std::vector<Vec2>& nodes, const RegionBoundary& boundary, double size,
+                                   const FreeMeshVariant& variant = {});
+// The free mesh, smoothed; when its min scaled Jacobian is below 0.5 and it has at most
+// max_search_quads quads, the variants (parity offsets, lattice spacing and shift) are
+// tried in a fixed order and the best mesh (min SJ, then share >= 0.5) is kept.
+std::vector<Quad> mesh_free_region_best(std::vector<Vec2>& nodes, const RegionBoundary& boundary, double size,
+                                        int iterations, std::size_t max_search_quads);
 
 // Moves nodes with index >= first_free only, never inverting a quad and never lowering
 // the smallest scaled Jacobian of the quads around the moved node.

@@ -42,6 +42,10 @@ struct QuadMeshOptions {
   /// them become triangle vertices of the split (a skipped reflex corner makes poor quads).
   double sharp_corner_rad = 0.6109;
   int smoothing_iterations = 30;   ///< free regions: passes of constrained smoothing
+  /// A result with a free region below scaled Jacobian 0.5 and at most this many quads is
+  /// meshed again with that region's size (and its free curves' own sizes) scaled by 0.8,
+  /// 0.65, 1.25, 0.5 in turn; the best whole mesh (min SJ, then share >= 0.5) is kept.
+  std::size_t max_retry_quads = 20000;
   double soft_weight = 4.0;        ///< cost of one interval of violated loop equation (a curve
                                    ///< doubling its target count costs 2)
   IntervalOptions intervals;
