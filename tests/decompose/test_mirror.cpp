@@ -63,7 +63,9 @@ const Column* only_sector_column(const Emr& e) {
 TEST_CASE("mirror test: a flange with n bolt holes is reflected (half-sector master, multiplier 2)", "[decompose][mirror]") {
   for (int n : {6, 8}) {
     INFO("n = " << n);
-    const auto run = test::run_decompose(test::make_single_assembly(make_flange(n), "flange"), {}, true, true);
+    DecomposeOptions o;
+    o.reflection_may_raise_divisions = true;
+    const auto run = test::run_decompose(test::make_single_assembly(make_flange(n), "flange"), o, true, true);
     for (const Emr* e : {&run.fine, &run.coarse}) {
       INFO(to_string(e->intent));
       const Column* col = only_sector_column(*e);
@@ -104,7 +106,9 @@ TEST_CASE("mirror test: the internal switch keeps every column unreflected and t
   CHECK_FALSE(col->reflected);
   CHECK(run.fine.groups.at(col->angular_group).multiplier == 1);
   // Reflection only raises M_g to a multiple of 2n: the same size otherwise.
-  const auto on = test::run_decompose(test::make_single_assembly(make_flange(8), "flange"), {}, true, false);
+  DecomposeOptions raise;
+  raise.reflection_may_raise_divisions = true;
+  const auto on = test::run_decompose(test::make_single_assembly(make_flange(8), "flange"), raise, true, false);
   const Column* c2 = only_sector_column(on.fine);
   REQUIRE(c2 != nullptr);
   const int m_off = run.fine.groups.at(col->angular_group).divisions, m_on = on.fine.groups.at(c2->angular_group).divisions;
@@ -113,9 +117,38 @@ TEST_CASE("mirror test: the internal switch keeps every column unreflected and t
   CHECK(std::abs(c2->theta0_rad - col->theta0_rad) < 1e-12);
 }
 
+TEST_CASE("mirror test: by default a group is reflected only when its M_g already holds the mirror planes", "[decompose][mirror]") {
+  // H = 6: M_g = 96 = 12 x 8 (even per sector): reflected, the same 96 divisions as unreflected.
+  // H = 8: M_g = 72 = 9 x 8: symmetric but not reflected (raising M_g would change the mesh).
+  const Assembly a = test::make_single_assembly(make_flange(8), "flange");
+  for (double h : {6.0, 8.0}) {
+    INFO("H = " << h);
+    DecomposeOptions o, off;
+    o.size_abs = off.size_abs = h;
+    off.allow_reflection = false;
+    const auto on = test::run_decompose(a, o, true, true), un = test::run_decompose(a, off, true, true);
+    for (int intent = 0; intent < 2; ++intent) {
+      const Emr& e = intent == 0 ? on.fine : on.coarse;
+      const Emr& f = intent == 0 ? un.fine : un.coarse;
+      INFO(to_string(e.intent));
+      const Column* col = only_sector_column(e);
+      REQUIRE(col != nullptr);
+      const AngularGroup& g = e.groups.at(col->angular_group);
+      CHECK(col->reflected == (h == 6.0));
+      CHECK(g.multiplier == (h == 6.0 ? 2 : 1));
+      CHECK(g.divisions == f.groups.at(only_sector_column(f)->angular_group).divisions);
+      CHECK(e.transitions.size() == f.transitions.size());
+      CHECK(col->note.find(": symmetric") != std::string::npos);
+      if (h == 8.0) CHECK(col->note.find("symmetric but not reflected") != std::string::npos);
+    }
+  }
+}
+
 TEST_CASE("mirror test: a cyclic pattern without mirror symmetry is not reflected", "[decompose][mirror]") {
   // Each bolt hole has a smaller hole 15° after it: C8, axial, sweepable, but chiral.
-  const auto run = test::run_decompose(test::make_single_assembly(make_flange(8, 3.0), "flange"), {}, true, false);
+  DecomposeOptions o;
+  o.reflection_may_raise_divisions = true;
+  const auto run = test::run_decompose(test::make_single_assembly(make_flange(8, 3.0), "flange"), o, true, false);
   const Column* col = only_sector_column(run.fine);
   REQUIRE(col != nullptr);
   CHECK(col->order == 8);
@@ -163,7 +196,10 @@ TEST_CASE("mirror test: holes with their axes tilted tangentially fail on the ge
 TEST_CASE("mirror test: reflected columns of the bundled flange, hub_casing and discs", "[decompose][mirror]") {
   // flange: the C8 bolt-hole column; hub_casing: the C10 pad column (pads and pockets are
   // symmetric about their mid-planes); discs: the merged C2 column is not (the C10 and C4
-  // holes' mirror planes do not coincide).
+  // holes' mirror planes do not coincide). With M_g raised where needed (flange 88 -> 96,
+  // hub_casing 90 -> 100); by default (M_g 88 = 11 x 8, 90 = 9 x 10) none is reflected.
+  DecomposeOptions o;
+  o.reflection_may_raise_divisions = true;
   struct Case {
     const char* file;
     int order;
@@ -171,7 +207,12 @@ TEST_CASE("mirror test: reflected columns of the bundled flange, hub_casing and 
   };
   for (const Case& k : {Case{"flange.obj", 8, true}, Case{"hub_casing.obj", 10, true}, Case{"discs_c10_c4.obj", 2, false}}) {
     INFO(k.file);
-    const auto run = test::run_decompose_file(test::bundled_example(k.file).string(), {}, true, true);
+    const auto run = test::run_decompose_file(test::bundled_example(k.file).string(), o, true, true);
+    const auto dflt = test::run_decompose(run.assembly, {}, true, false);
+    const Column* dc = only_sector_column(dflt.fine);
+    REQUIRE(dc != nullptr);
+    CHECK_FALSE(dc->reflected);
+    CHECK((dc->note.find("symmetric but not reflected") != std::string::npos) == k.reflected);
     for (const Emr* e : {&run.fine, &run.coarse}) {
       INFO(to_string(e->intent));
       const Column* col = only_sector_column(*e);
@@ -187,7 +228,9 @@ TEST_CASE("mirror test: reflected columns of the bundled flange, hub_casing and 
 TEST_CASE("mirror test: engine5's rim slots, flange-ring bolts and (when sweepable) ports are reflected", "[decompose][mirror][slow]") {
   // The C20 rim slots, the C12 bolt holes and the C6 radial ports are all symmetric about their
   // mid-planes; a residual column (the ports while their column is not sweepable) is not tested.
-  const auto run = test::run_decompose_file(test::bundled_example("engine5.obj").string(), {}, true, false);
+  DecomposeOptions o;
+  o.reflection_may_raise_divisions = true;
+  const auto run = test::run_decompose_file(test::bundled_example("engine5.obj").string(), o, true, false);
   int sectors = 0;
   for (const Column& c : run.fine.columns) {
     INFO("column " << c.id << " C" << c.order << ": " << c.note);

@@ -5,12 +5,14 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <set>
 #include <vector>
 
 #include "models/models.h"
 #include "support/decompose_run.h"
+#include "support/test_support.h"
 #include "symhex/check/check_hex_mesh.h"
 #include "symhex/check/scaled_jacobian.h"
 #include "symhex/core/error.h"
@@ -128,6 +130,7 @@ TEST_CASE("reflected and unreflected EMRs of a bolted flange mesh conformally, d
   off.allow_reflection = false;
   DecomposeOptions size;
   size.size_abs = 8;
+  size.reflection_may_raise_divisions = true;  // M_g 72 -> 80
   off.size_abs = 8;
   const Assembly a = test::make_single_assembly(make_flange(), "flange");
   const auto on = test::run_decompose(a, size, true, false);
@@ -163,5 +166,53 @@ TEST_CASE("reflected and unreflected EMRs of a bolted flange mesh conformally, d
     bool same = r->mesh.nodes.size() == r_on.mesh.nodes.size();
     for (std::size_t i = 0; same && i < r->mesh.nodes.size(); ++i) same = r->mesh.nodes[i] == r_on.mesh.nodes[i];
     CHECK(same);
+  }
+}
+
+TEST_CASE("bundled examples: meshes of the reflected and the unreflected EMRs", "[sweep][reflect][slow]") {
+  // Reflection only raises M_g to a multiple of 2n (the column mesher meshes whole sectors):
+  // both meshes are conformal, leave the same cells out and have volumes within 1 %. The figures
+  // (with the wall time of mesh_emr) are printed for the report.
+  for (const char* file : {"flange.obj", "hub_casing.obj", "discs_c10_c4.obj", "engine5.obj"}) {
+    for (const bool coarse : {false, true}) {
+      if (coarse && std::string(file) == "engine5.obj") continue;  // minutes of decomposition: fine only
+      INFO(file << (coarse ? " coarse" : " fine"));
+      DecomposeOptions on, off;
+      on.reflection_may_raise_divisions = true;
+      off.allow_reflection = false;
+      on.intent = off.intent = coarse ? SimulationIntent::kCoarse : SimulationIntent::kFine;
+      const Assembly a = read_assembly({test::bundled_example(file).string()});
+      const auto ron = test::run_decompose(a, on, true, false), roff = test::run_decompose(a, off, true, false);
+      // run_decompose forces the fine intent into .fine; decompose the coarse one directly.
+      const Emr e_on = coarse ? decompose_assembly(a, ron.cls, ron.arr, on) : ron.fine;
+      const Emr e_off = coarse ? decompose_assembly(a, roff.cls, roff.arr, off) : roff.fine;
+      std::vector<std::int32_t> left[2];
+      double vol[2] = {0, 0};
+      int k = 0;
+      for (const Emr* e : {&e_on, &e_off}) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const EmrMeshResult r = mesh_emr(a, *e, {});
+        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const CheckResult c = check_hex_mesh(r.mesh);
+        std::string refl;
+        for (const Column& col : e->columns)
+          refl += " C" + std::to_string(col.order) + (col.reflected ? "(reflected)" : "");
+        std::string divs;
+        for (auto m : r.group_divisions) divs += " " + std::to_string(m);
+        WARN(file << (coarse ? " coarse" : " fine") << (k == 0 ? " reflection on:" : " reflection off:") << " columns" << refl
+                  << ", M_g" << divs << ", " << r.mesh.hex_count() << " hexes, " << r.mesh.node_count() << " nodes, volume "
+                  << c.volume << ", min SJ " << c.min_scaled_jacobian << ", " << r.unmeshed_cells.size()
+                  << " cells left out, mesh_emr " << secs << " s");
+        CHECK(c.duplicate_nodes == 0);
+        CHECK(c.overused_faces == 0);
+        CHECK(c.open_boundary_edges == 0);
+        CHECK(c.inverted == 0);
+        left[k] = r.unmeshed_cells;
+        vol[k] = c.volume;
+        ++k;
+      }
+      CHECK(left[0].size() == left[1].size());
+      if (left[0].empty() && left[1].empty()) CHECK(std::abs(vol[0] - vol[1]) / vol[1] < 0.01);
+    }
   }
 }

@@ -1018,7 +1018,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   detail::SurfaceDistanceCache mirror_surfaces(assembly);
   std::vector<double> mirror_theta0;
   if (options.allow_reflection)
-    detail::reflect_symmetric_columns(assembly, frame, emr, tol.contact_abs(), false, mirror_surfaces, mirror_theta0);
+    detail::reflect_symmetric_columns(assembly, frame, emr, tol.contact_abs(), false, options.reflection_may_raise_divisions, mirror_surfaces, mirror_theta0);
   for (auto& ag : emr.groups) {
     bool phased = false;
     const double dth = kTwoPi / std::max(1, ag.divisions);
@@ -1035,7 +1035,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     }
   }
   if (options.allow_reflection)  // the snapped cuts: re-tested where they moved; mirror planes set
-    detail::reflect_symmetric_columns(assembly, frame, emr, tol.contact_abs(), true, mirror_surfaces, mirror_theta0);
+    detail::reflect_symmetric_columns(assembly, frame, emr, tol.contact_abs(), true, options.reflection_may_raise_divisions, mirror_surfaces, mirror_theta0);
 
   // ---- volumes --------------------------------------------------------------------------------------------
   for (auto& cell : emr.cells) {

@@ -89,7 +89,8 @@ MirrorTestResult test_mirror_symmetry(const Assembly& assembly, const Cylindrica
 namespace symhex::detail {
 
 void reflect_symmetric_columns(const Assembly& assembly, const CylindricalFrame& frame, Emr& emr, double tol_abs,
-                               bool after_phase, SurfaceDistanceCache& surfaces, std::vector<double>& theta0_tested) {
+                               bool after_phase, bool may_raise_divisions, SurfaceDistanceCache& surfaces,
+                               std::vector<double>& theta0_tested) {
   constexpr double kTwoPi = 2 * M_PI;
   theta0_tested.resize(emr.columns.size(), 0.0);
   auto eligible = [&](const Column& col) {
@@ -127,6 +128,18 @@ void reflect_symmetric_columns(const Assembly& assembly, const CylindricalFrame&
     for (std::size_t gi = 0; gi < emr.groups.size(); ++gi) {
       if (!touched[gi]) continue;
       AngularGroup& ag = emr.groups[gi];
+      // Without raising M_g: only a group without a core whose list already holds every mirror
+      // plane (M_g a multiple of 2·lcm, the base the mesher derives from multiplier 2).
+      if (!may_raise_divisions && (ag.multiplier != 1 || ag.divisions % (2 * std::max(1, ag.lcm)) != 0)) {
+        for (Column& col : emr.columns)
+          if (col.reflected && col.angular_group == static_cast<std::int32_t>(gi)) {
+            col.reflected = false;
+            col.note += "; symmetric but not reflected: the group's M_g = " + std::to_string(ag.divisions) +
+                        (ag.multiplier != 1 ? " (with a core)" : "") + " is not a multiple of 2 x lcm " +
+                        std::to_string(2 * std::max(1, ag.lcm)) + " and raising it would change the group's mesh";
+          }
+        continue;
+      }
       const int unit_old = std::lcm(std::max(1, ag.lcm), std::max(1, ag.multiplier));
       ag.multiplier *= 2;
       const int unit = std::lcm(std::lcm(unit_old, unit_extra[gi]), std::lcm(std::max(1, ag.lcm), ag.multiplier));

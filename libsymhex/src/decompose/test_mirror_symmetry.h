@@ -58,12 +58,16 @@ namespace symhex::detail {
 ///     pass, it is reflected (master: half a sector [theta0, theta0 + π/n], mirror_theta_rad =
 ///     theta0 + π/n) and its angular group gets multiplier × 2 and divisions a multiple of 2n
 ///     (so theta0 + π/n is a list node; M_g the smallest such multiple not below the old one).
+///     Unless `may_raise_divisions`, a group is only reflected when that changes nothing: no
+///     core and M_g already a multiple of 2·lcm (else its columns stay unreflected, the note
+///     saying why).
 ///   * `after_phase == true`: a reflected column whose theta0 the snap moved by more than
 ///     `tol_abs` (in arc length at its strip's outer line) is tested again at its new planes and
 ///     un-reflected when it fails (the group keeps its divisions); mirror_theta_rad is set from
 ///     the final theta0.
 /// Each verdict is appended to the column's note.
 void reflect_symmetric_columns(const Assembly& assembly, const CylindricalFrame& frame, Emr& emr, double tol_abs,
-                               bool after_phase, SurfaceDistanceCache& surfaces, std::vector<double>& theta0_tested);
+                               bool after_phase, bool may_raise_divisions, SurfaceDistanceCache& surfaces,
+                               std::vector<double>& theta0_tested);
 
 }  // namespace symhex::detail

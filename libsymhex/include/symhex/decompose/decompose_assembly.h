@@ -21,6 +21,11 @@ struct DecomposeOptions {
   /// Sector columns that pass the mirror test are reflected (half a sector plus a reflection,
   /// group multiplier × 2; docs/emr.md "Reflection"). false: never (the test's internal switch).
   bool allow_reflection = true;
+  /// Reflection raises M_g to a multiple of 2n where needed (× 2 multiplier). false: a group is
+  /// reflected only when its M_g already is one and it has no core (the column mesher meshes whole
+  /// sectors yet, so raising M_g only costs: +9 to +29 % hexes on the bundled examples, and
+  /// hub_casing's coarse band no longer fits).
+  bool reflection_may_raise_divisions = false;
   ToleranceOptions tolerance;
 };
 
