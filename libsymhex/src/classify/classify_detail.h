@@ -49,6 +49,7 @@ struct FaceSplit {
   std::vector<std::uint8_t> perpendicular;///< 1 when the triangle lies in a plane ⟂ axis
   std::vector<std::uint8_t> coarse;       ///< 1 when a facet wider than Δθ_max belongs to a coarsely tessellated (irregular) circle
   std::vector<std::uint8_t> smooth;       ///< per (triangle, edge) 3 flags: edge is not sharp
+  std::vector<std::uint8_t> negligible;   ///< 1 for a needle (width ≤ 1e-9·L, a boolean's sliver): joins a neighbouring face
   std::vector<int> face;                  ///< face id per triangle
   int face_count = 0;
 };

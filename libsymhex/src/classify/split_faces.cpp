@@ -43,6 +43,60 @@ void compute_smooth(const ComponentGeometry& g, const std::vector<std::uint8_t>&
   }
 }
 
+// Faces of the non-needle triangles: connected over smooth edges with the same class, and
+// through chains of needles (whose edges' angles say nothing) to a triangle of the same class
+// whose normal is within the sharp angle of the one the chain was entered from.
+int grow_over_needles(const ComponentGeometry& g, const std::vector<std::uint8_t>& cls,
+                      const std::vector<std::uint8_t>& smooth, const std::vector<std::uint8_t>& needle,
+                      const ClassifyOptions& o, std::vector<int>& label) {
+  const std::size_t nt = g.size();
+  label.assign(nt, -1);
+  std::vector<std::uint32_t> stamp(nt, 0);  // needles visited from one entry
+  std::uint32_t visit = 0;
+  int count = 0;
+  std::vector<std::uint32_t> stack, chain;
+  const double cos_sharp = std::cos(o.sharp_angle_rad);
+  for (std::size_t s = 0; s < nt; ++s) {
+    if (label[s] >= 0 || needle[s]) continue;
+    label[s] = count;
+    stack.assign(1, static_cast<std::uint32_t>(s));
+    while (!stack.empty()) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t u = g.neighbour[t][k];
+        if (u < 0 || label[u] >= 0) continue;
+        if (!needle[u]) {
+          if (!smooth[3 * t + k] || cls[u] != cls[t]) continue;
+          label[u] = count;
+          stack.push_back(static_cast<std::uint32_t>(u));
+          continue;
+        }
+        ++visit;
+        stamp[u] = visit;
+        chain.assign(1, static_cast<std::uint32_t>(u));
+        while (!chain.empty()) {
+          const std::uint32_t n = chain.back();
+          chain.pop_back();
+          for (int j = 0; j < 3; ++j) {
+            const std::int32_t v = g.neighbour[n][j];
+            if (v < 0 || label[v] >= 0 || stamp[v] == visit) continue;
+            if (needle[v]) {
+              stamp[v] = visit;
+              chain.push_back(static_cast<std::uint32_t>(v));
+            } else if (cls[v] == cls[t] && dot(g.normal[v], g.normal[t]) >= cos_sharp) {
+              label[v] = count;
+              stack.push_back(static_cast<std::uint32_t>(v));
+            }
+          }
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
 // Connected components of triangles with `member` over smooth edges (same class only).
 int grow(const ComponentGeometry& g, const std::vector<std::uint8_t>& cls, const std::vector<std::uint8_t>& smooth,
          std::vector<int>& label, const std::vector<std::uint8_t>* member) {
@@ -70,6 +124,57 @@ int grow(const ComponentGeometry& g, const std::vector<std::uint8_t>& cls, const
   return count;
 }
 
+
+// The angular span of each triangle's coplanar patch: triangles joined across edges whose
+// dihedral angle is within ε. A chord facet of a surface of revolution that was split (a
+// boolean retriangulates a cylinder facet around a hole cut into it: slivers over the facet's
+// whole height, each narrow in θ and away from the facet's middle) is judged as the facet it
+// is part of: its normal is the facet's, radial at the facet's middle, so its own centroid's
+// |n·e_θ| reaches sin(Δθ_facet/2), not sin(Δθ_T/2).
+std::vector<double> coplanar_spans(const ComponentGeometry& g, const std::vector<std::uint8_t>& needle,
+                                   const ClassifyOptions& o) {
+  const double cos_eps = std::cos(o.normal_eps_rad);
+  const std::size_t nt = g.size();
+  std::vector<double> out(nt, 0.0);
+  std::vector<int> label(nt, -1);
+  std::vector<std::uint32_t> stack, tris;
+  for (std::size_t s = 0; s < nt; ++s) {
+    if (label[s] >= 0) continue;
+    if (g.area[s] <= 0 || needle[s]) {
+      out[s] = g.span(s);
+      continue;
+    }
+    tris.clear();
+    label[s] = static_cast<int>(s);
+    stack.assign(1, static_cast<std::uint32_t>(s));
+    while (!stack.empty()) {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      tris.push_back(t);
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t u = g.neighbour[t][k];
+        if (u < 0 || label[u] >= 0 || g.area[u] <= 0) continue;
+        // Needles (whose angles say nothing) are passed through to triangles of the plane.
+        const bool join = needle[u] || (needle[t] ? dot(g.normal[u], g.normal[s]) >= cos_eps
+                                                  : g.dihedral[t][k] <= o.normal_eps_rad);
+        if (!join) continue;
+        label[u] = static_cast<int>(s);
+        stack.push_back(static_cast<std::uint32_t>(u));
+      }
+    }
+    double lo = 1e300, hi = -1e300;
+    for (std::uint32_t t : tris) {
+      if (needle[t]) continue;
+      const double d = wrap_angle(g.theta[t] - g.theta[s]);
+      lo = std::min(lo, d + g.span_lo[t]);
+      hi = std::max(hi, d + g.span_hi[t]);
+    }
+    const double sp = std::min(hi - lo, 2 * M_PI);
+    for (std::uint32_t t : tris)
+      if (!needle[t]) out[t] = std::max(sp, g.span(t));
+  }
+  return out;
+}
 
 double span_sagitta(const ComponentGeometry& g, std::size_t t) {
   double rmax = 0;
@@ -184,9 +289,21 @@ FaceSplit split_faces(const ComponentGeometry& g, const SurfaceDistance& surface
                       const Tolerance& tol, const ClassifyOptions& o) {
   const std::size_t nt = g.size();
   FaceSplit fs;
+  // Needles (a boolean leaves slivers of width ~1e-13 where a cut passes through a vertex of
+  // the other solid): their normals say nothing, so they form no face of their own.
+  fs.negligible.assign(nt, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    double longest = 0;
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, norm(g.mesh->vertices[g.mesh->triangles[t][(k + 1) % 3]] -
+                                       g.mesh->vertices[g.mesh->triangles[t][k]]));
+    if (longest > 0 && 2 * g.area[t] / longest <= 1e-9 * tol.diagonal()) fs.negligible[t] = 1;
+  }
   fs.revolution.assign(nt, 0);
   fs.perpendicular.assign(nt, 0);
-  // 1. Per triangle: |n·e_θ(c)| ≤ sin(Δθ_T/2) + ε; facets wider than Δθ_max are polygon facets.
+  const std::vector<double> plane_span = coplanar_spans(g, fs.negligible, o);
+  // 1. Per triangle: |n·e_θ(c)| ≤ sin(Δθ_P/2) + ε, Δθ_P the span of the triangle's coplanar patch
+  //    (its chord facet); facets wider than Δθ_max are polygon facets.
   for (std::size_t t = 0; t < nt; ++t) {
     if (g.area[t] <= 0) {
       fs.revolution[t] = 1;  // degenerate: takes no area, blocks nothing
@@ -198,7 +315,7 @@ FaceSplit split_faces(const ComponentGeometry& g, const SurfaceDistance& surface
       fs.perpendicular[t] = 1;
       continue;
     }
-    const double sp = g.span(t);
+    const double sp = plane_span[t];
     if (sp > o.delta_theta_max_rad) continue;
     // A chord facet's normal deviates from the surface normal by up to half its angle to its
     // smooth neighbours (Delaunay facets of a fillet tilt circumferentially by their
@@ -219,10 +336,12 @@ FaceSplit split_faces(const ComponentGeometry& g, const SurfaceDistance& surface
   // 2. The decisive test per candidate patch: rotated probes must stay on revolution facets
   //    of the component (a hole wall's strip facing the axis passes the per-triangle test,
   //    but its probes, rotated off the strip, land on the wall's other facets or nowhere).
+  //    Patches in a plane ⟂ axis are tested too: the facet of a radial port's wall that
+  //    happens to be horizontal is a strip of that plane, not a face of revolution.
   std::vector<std::uint8_t> smooth;
   compute_smooth(g, fs.revolution, fs.perpendicular, fs.coarse, o, smooth);
   std::vector<std::uint8_t> probe_member(nt, 0);
-  for (std::size_t t = 0; t < nt; ++t) probe_member[t] = fs.revolution[t] && !fs.perpendicular[t] && g.area[t] > 0;
+  for (std::size_t t = 0; t < nt; ++t) probe_member[t] = fs.revolution[t] && g.area[t] > 0;
   std::vector<int> patch;
   const int npatch = grow(g, fs.revolution, smooth, patch, &probe_member);
   std::vector<std::vector<std::uint32_t>> members(npatch);
@@ -246,7 +365,10 @@ FaceSplit split_faces(const ComponentGeometry& g, const SurfaceDistance& surface
         }
       }
       bool vertices_ok = centroid_ok;
-      const double half = 0.5 * g.span(t);
+      // In a plane ⟂ axis a rotated vertex stays in the plane: the centroid decides (a
+      // polygonal boundary's corner rotated by half a fan facet leaves the face, and the
+      // face is still one of revolution, pseudo-axisymmetric by its loop).
+      const double half = fs.perpendicular[t] ? 0.0 : 0.5 * g.span(t);
       for (int k = 0; k < 3 && vertices_ok && half > 0; ++k) {
         const Vec3& v = g.mesh->vertices[g.mesh->triangles[t][k]];
         bool ok = false;
@@ -262,7 +384,7 @@ FaceSplit split_faces(const ComponentGeometry& g, const SurfaceDistance& surface
       if (centroid_ok && vertices_ok) pass_area += g.area[t];
     }
     if (total_area > 0 && pass_area < o.probe_pass_fraction * total_area)
-      for (std::uint32_t t : members[p]) fs.revolution[t] = 0;
+      for (std::uint32_t t : members[p]) fs.revolution[t] = 0, fs.perpendicular[t] = 0;
   }
 
   // 3. Faces: triangles of one class between sharp edges.
@@ -274,7 +396,47 @@ void regrow_faces(const ComponentGeometry& g, const CylindricalFrame& frame, con
   (void)frame;
   if (fs.coarse.size() != g.size()) fs.coarse.assign(g.size(), 0);
   compute_smooth(g, fs.revolution, fs.perpendicular, fs.coarse, o, fs.smooth);
-  fs.face_count = grow(g, fs.revolution, fs.smooth, fs.face, nullptr);
+  if (fs.negligible.size() != g.size()) fs.negligible.assign(g.size(), 0);
+  // Faces of the other triangles first (through needles); each needle then joins the face
+  // most of its labelled neighbours have (ties: the first), in rounds from the labelled ones
+  // (deterministic), and takes its class; needles with no labelled neighbour at all make
+  // faces of their own.
+  fs.face_count = grow_over_needles(g, fs.revolution, fs.smooth, fs.negligible, o, fs.face);
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<std::pair<std::uint32_t, int>> assign;
+    for (std::size_t t = 0; t < g.size(); ++t) {
+      if (fs.face[t] >= 0) continue;
+      int best = -1, best_votes = 0;
+      for (int k = 0; k < 3; ++k) {
+        const std::int32_t u = g.neighbour[t][k];
+        if (u < 0 || fs.face[u] < 0) continue;
+        int votes = 0;
+        for (int j = 0; j < 3; ++j) {
+          const std::int32_t v = g.neighbour[t][j];
+          votes += v >= 0 && fs.face[v] == fs.face[u];
+        }
+        if (votes > best_votes) best = u, best_votes = votes;
+      }
+      if (best >= 0) assign.push_back({static_cast<std::uint32_t>(t), best});
+    }
+    for (const auto& [t, u] : assign) {
+      fs.face[t] = fs.face[u];
+      fs.revolution[t] = fs.revolution[u];
+      fs.perpendicular[t] = fs.perpendicular[u];
+      changed = true;
+    }
+  }
+  std::vector<std::uint8_t> rest(g.size(), 0);
+  bool left = false;
+  for (std::size_t t = 0; t < g.size(); ++t) rest[t] = fs.face[t] < 0, left |= fs.face[t] < 0;
+  if (left) {
+    std::vector<int> label;
+    grow(g, fs.revolution, fs.smooth, label, &rest);
+    for (std::size_t t = 0; t < g.size(); ++t)
+      if (label[t] >= 0) fs.face[t] = fs.face_count + label[t];
+    fs.face_count = *std::max_element(fs.face.begin(), fs.face.end()) + 1;
+  }
 }
 
 }  // namespace symhex::detail

@@ -115,7 +115,7 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
 
   auto labelled = [&](Arr::Halfedge_const_handle e) {
     for (auto it = e->curve().data().begin(); it != e->curve().data().end(); ++it)
-      if (*it < E && (!m.edges[*it].labels.empty() || m.edges[*it].on_axis)) return true;
+      if (*it < E ? !m.edges[*it].labels.empty() || m.edges[*it].on_axis : !cuts[*it - E].labels.empty()) return true;
     return false;
   };
   auto face_keys = [&]() {
@@ -133,8 +133,9 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
     auto keys = face_keys();
     std::vector<Arr::Halfedge_handle> doomed;
     for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
-      if (labelled(e)) continue;
-      if (keys[e->face()] == keys[e->twin()->face()]) doomed.push_back(e);
+      const FaceKey &k1 = keys[e->face()], &k2 = keys[e->twin()->face()];
+      if (labelled(e) && !(k1.absorbs_labels && k2.absorbs_labels)) continue;
+      if (k1 == k2) doomed.push_back(e);
     }
     if (doomed.empty()) break;
     for (auto e : doomed) arr.remove_edge(e);
@@ -165,6 +166,7 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
         axis = axis || m.edges[*it].on_axis;
       } else {
         const CellEdgeRole r = cuts[*it - E].role;
+        for (const auto& l : cuts[*it - E].labels) in.labels.push_back(l);
         if (!has_cut || static_cast<int>(r) < static_cast<int>(cut_role)) cut_role = r;
         has_cut = true;
       }

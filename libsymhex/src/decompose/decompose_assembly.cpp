@@ -70,6 +70,16 @@ struct Feature {
   std::string note;
 };
 
+/// A column cap on a face of revolution pierced by the column's features (snap_ragged_caps):
+/// the straight line between the arrangement vertices (s0, e0) and (s1, e1) of the face's
+/// chains next to the two linking lines, with the face's labels.
+struct RaggedCap {
+  bool on = false;
+  double s0 = 0, e0 = 0, s1 = 0, e1 = 0;
+  std::vector<std::array<std::int32_t, 2>> labels;
+  double at(double s) const { return s1 > s0 ? e0 + (e1 - e0) * (s - s0) / (s1 - s0) : e0; }
+};
+
 struct ColumnBuild {
   std::vector<std::int32_t> features;
   bool radial_strip = false;
@@ -84,6 +94,10 @@ struct ColumnBuild {
   std::string residual_note;
   std::string note;
   std::set<std::int32_t> components;
+  /// Ragged caps (snap_ragged_caps): caps[0] the one at ext_lo, caps[1] at ext_hi.
+  std::array<RaggedCap, 2> caps;
+  std::int32_t cap_component = -1;
+  bool has_ragged_cap() const { return caps[0].on || caps[1].on; }
 };
 
 /// Widths of the even-odd region of `loops` across lines u = const (u the coordinate
@@ -419,7 +433,9 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   // different orders keep their own columns instead of merging into one of order gcd.
   auto widen_strip = [&](ColumnBuild& c, double centre, const std::vector<ColumnBuild>& neighbours) {
     const double width = c.strip_hi - c.strip_lo;
-    const double margin = std::max(0.5 * H, 0.1 * width);
+    // Radial strips (ports through a wall) get a whole H: the cross-section's quads between the
+    // port and a linking side are then not squeezed (half an H left slivers round the port).
+    const double margin = std::max((c.radial_strip ? 1.0 : 0.5) * H, 0.1 * width);
     double lim_lo = c.strip_lo, lim_hi = c.strip_hi;
     for (const auto& iv : material_intervals(c.radial_strip ? 0 : 1, centre))
       if (iv.first <= c.strip_lo + eps && iv.second >= c.strip_hi - eps) { lim_lo = iv.first; lim_hi = iv.second; }
@@ -603,6 +619,89 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         changed = true;
       }
   }
+  // Ragged caps: a face of revolution pierced by the column's features (radial ports through a
+  // casing wall: bore and outer face) has the holes' loops on its chord facets, so near the
+  // features its (r, z) image is a band up to a chord sagitta wide (arrangement vertices off the
+  // cap, labelled chains inside the column, material slivers beyond it) instead of a curve.
+  // When every arrangement vertex near the cap inside the strip lies within the contact
+  // tolerance of the straight line between the cap's ends on the two linking lines, the cap is
+  // that line: the band beyond it is void, the band before it the column's material (a cap cut
+  // in the cell graph, key_of). Stacked columns only.
+  auto snap_ragged_caps = [&](ColumnBuild& c, double centre) {
+    if (!c.substrips.empty() || c.residual) return;
+    const double band = tol.contact_abs(), lt = 10 * eps;
+    auto pt = [&](double s, double e) { return c.radial_strip ? Vec2{e, s} : Vec2{s, e}; };
+    auto S = [&](const Vec2& v) { return c.radial_strip ? v.y : v.x; };
+    auto Ecoord = [&](const Vec2& v) { return c.radial_strip ? v.x : v.y; };
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};  // material on the linking lines
+    for (int k = 0; k < 2; ++k) {
+      for (const auto& iv : material_intervals(c.radial_strip ? 1 : 0, k == 0 ? c.strip_lo : c.strip_hi))
+        if (iv.first <= centre + eps && iv.second >= centre - eps) { lo[k] = iv.first; hi[k] = iv.second; }
+      if (lo[k] > hi[k]) return;
+    }
+    const std::int32_t reg = region_at(pt(0.5 * (c.strip_lo + c.strip_hi), centre));
+    if (reg < 0) return;
+    const std::int32_t comp = rcomp[reg];
+    // The cap's end next to linking line k: the chain vertex of `comp` where the material ends
+    // on the line, or the inner end of the chain edge crossing the line there.
+    auto cap_end = [&](int k, double e_line, Vec2& out) {
+      const double u = k == 0 ? c.strip_lo : c.strip_hi, inward = k == 0 ? 1.0 : -1.0;
+      for (const auto& e : arr.edges) {
+        bool mine = false;
+        for (const auto& l : e.labels) mine = mine || l[0] == comp;
+        if (!mine) continue;
+        const Vec2 a = arr.vertices[e.vertices[0]], b = arr.vertices[e.vertices[1]];
+        for (const Vec2& v : {a, b})
+          if (std::abs(S(v) - u) <= lt && std::abs(Ecoord(v) - e_line) <= lt) { out = v; return true; }
+        if ((S(a) - u) * (S(b) - u) < 0) {
+          const double ec = Ecoord(a) + (u - S(a)) * (Ecoord(b) - Ecoord(a)) / (S(b) - S(a));
+          if (std::abs(ec - e_line) > lt) continue;
+          out = (S(a) - u) * inward > 0 ? a : b;
+          return std::abs(Ecoord(out) - e_line) <= band;
+        }
+      }
+      return false;
+    };
+    for (int side = 0; side < 2; ++side) {
+      RaggedCap cap;
+      Vec2 p0, p1;
+      if (!cap_end(0, side == 0 ? lo[0] : hi[0], p0) || !cap_end(1, side == 0 ? lo[1] : hi[1], p1)) continue;
+      cap.s0 = S(p0); cap.e0 = Ecoord(p0); cap.s1 = S(p1); cap.e1 = Ecoord(p1);
+      if (!(cap.s1 > cap.s0)) continue;
+      const double ext = side == 0 ? c.ext_lo : c.ext_hi;
+      if (std::abs(ext - (side == 0 ? std::min(cap.e0, cap.e1) : std::max(cap.e0, cap.e1))) > band) continue;
+      bool ragged = false;  // vertices beside the line between its ends
+      for (const Vec2& v : arr.vertices) {
+        if (!(S(v) > cap.s0 + lt && S(v) < cap.s1 - lt)) continue;
+        const double d = std::abs(Ecoord(v) - cap.at(S(v)));
+        if (d > lt && d <= band) ragged = true;
+      }
+      if (!ragged) continue;
+      for (const auto& e : arr.edges) {  // the labels of the face's chains along the cap
+        bool near = true;
+        for (auto vi : e.vertices) {
+          const Vec2 v = arr.vertices[vi];
+          near = near && S(v) >= c.strip_lo - lt && S(v) <= c.strip_hi + lt && std::abs(Ecoord(v) - cap.at(S(v))) <= band;
+        }
+        if (near)
+          for (const auto& l : e.labels)
+            if (l[0] == comp) cap.labels.push_back(l);
+      }
+      std::sort(cap.labels.begin(), cap.labels.end());
+      cap.labels.erase(std::unique(cap.labels.begin(), cap.labels.end()), cap.labels.end());
+      if (cap.labels.empty()) continue;
+      cap.on = true;
+      if (side == 0) c.ext_lo = std::min({lo[0], lo[1], cap.e0, cap.e1});
+      else c.ext_hi = std::max({hi[0], hi[1], cap.e0, cap.e1});
+      c.caps[side] = cap;
+      c.cap_component = comp;
+      std::ostringstream n;
+      n << "cap (" << (c.radial_strip ? "r" : "z") << ") " << cap.e0 << " - " << cap.e1
+        << " on a pierced face of revolution (its chord-sag band taken as the line); ";
+      c.note += n.str();
+    }
+  };
+  for (std::size_t i = 0; i < cols.size(); ++i) snap_ragged_caps(cols[i], centres[i]);
   // Levels, residual checks, notes.
   for (auto& c : cols) {
     for (auto fi : c.features) {
@@ -689,6 +788,8 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
       a.x = std::max(a.x, 0.0);
       cuts.push_back({a, b, CellEdgeRole::kTransverse});
     }
+    for (const RaggedCap& cap : c.caps)  // ragged caps: the face's line across the strip
+      if (cap.on) cuts.push_back({pt(cap.s0, cap.e0), pt(cap.s1, cap.e1), CellEdgeRole::kBoundary, cap.labels});
   }
   if (r_core > 0)
     for (std::size_t r = 0; r < nr; ++r)
@@ -701,9 +802,9 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   // serves as that piece of the cut: only the uncovered pieces are inserted, ending on the
   // edge's own vertices (no sliver between two nearly coincident lines).
   {
-    const double ct = tol.contact_abs();
     std::vector<detail::CutSegment> pieces;
     for (const auto& cut : cuts) {
+      const double ct = cut.labels.empty() ? tol.contact_abs() : 10 * eps;  // a cap line: only edges on it
       const Vec2 d = cut.b - cut.a;
       const double len = norm(d);
       if (!(len > 0)) continue;
@@ -722,22 +823,36 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
       double t = 0;
       Vec2 at = cut.a;
       for (const auto& c : cov) {
-        if (c.first.first > t + ct) pieces.push_back({at, c.first.second, cut.role});
+        if (c.first.first > t + ct) pieces.push_back({at, c.first.second, cut.role, cut.labels});
         if (c.second.first > t) { t = c.second.first; at = c.second.second; }
       }
-      if (t < len - ct) pieces.push_back({at, cut.b, cut.role});
+      if (t < len - ct) pieces.push_back({at, cut.b, cut.role, cut.labels});
     }
     cuts = pieces;
   }
   auto key_of = [&](const Vec2& p) {
     detail::FaceKey k;
-    const std::int32_t r = region_at(p);
-    if (r < 0) return k;
+    std::int32_t r = region_at(p);
+    // Ragged caps: the chord-sag band beyond the cap line is void, the band before it material.
+    std::int32_t band_component = -1;
+    for (const ColumnBuild& col : cols) {
+      if (!col.has_ragged_cap()) continue;
+      const double s = col.radial_strip ? p.y : p.x, e = col.radial_strip ? p.x : p.y, band = tol.contact_abs();
+      if (!(s > col.strip_lo && s < col.strip_hi)) continue;
+      for (int side = 0; side < 2; ++side) {
+        if (!col.caps[side].on) continue;
+        const double d = (e - col.caps[side].at(s)) * (side == 0 ? 1 : -1);  // > 0: before
+        if (d < 0 && d >= -band && r >= 0 && rcomp[r] == col.cap_component) return k;
+        if (d >= 0 && d <= band && r < 0) band_component = col.cap_component;
+      }
+    }
+    if (r < 0 && band_component < 0) return k;
     for (std::size_t c = 0; c < cols.size(); ++c) {
       const ColumnBuild& col = cols[c];
       const double s = col.radial_strip ? p.y : p.x, e = col.radial_strip ? p.x : p.y;
       if (s > col.strip_lo && s < col.strip_hi && e > col.ext_lo - eps && e < col.ext_hi + eps) {
-        k.component = rcomp[r];
+        k.component = r >= 0 ? rcomp[r] : band_component;
+        k.absorbs_labels = col.has_ragged_cap();
         k.kind = 1;
         k.column = static_cast<std::int32_t>(c);
         k.level = static_cast<std::int32_t>(std::upper_bound(col.levels.begin(), col.levels.end(), e) - col.levels.begin());
@@ -745,6 +860,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         return k;
       }
     }
+    if (r < 0) return k;
     k.component = rcomp[r];
     for (std::size_t b = 0; b < bands.size(); ++b)
       if (detail::band_contains(bands[b], p)) { k.kind = 3; k.column = static_cast<std::int32_t>(b); return k; }

@@ -1,8 +1,10 @@
 #pragma once
 // Internals of the decompose stage: the cell-graph builder (CGAL, one TU) and the helpers
 // the other decompose sources share. Not installed.
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "symhex/decompose/emr.h"
@@ -13,8 +15,14 @@ namespace symhex::detail {
 /// A cut through material inserted into the meridian arrangement (linking sides, transverse
 /// cuts, the core rim). Pieces of it that end up between two faces of equal key are removed.
 struct CutSegment {
+  CutSegment() = default;
+  CutSegment(Vec2 a_, Vec2 b_, CellEdgeRole role_ = CellEdgeRole::kCut, std::vector<std::array<std::int32_t, 2>> labels_ = {})
+      : a(a_), b(b_), role(role_), labels(std::move(labels_)) {}
   Vec2 a, b;
   CellEdgeRole role = CellEdgeRole::kCut;
+  /// A cap line laid on a face of revolution (snap_ragged_caps, decompose_assembly.cpp): its
+  /// labels, and only arrangement edges ON the line (not merely near it) serve as pieces of it.
+  std::vector<std::array<std::int32_t, 2>> labels;
 };
 
 /// What a face of the refined arrangement is: faces of equal key are merged across
@@ -28,6 +36,10 @@ struct FaceKey {
   /// The face lies in a footprint region outside every column: dropped when it is a sliver
   /// (area below `sliver_width` × half its perimeter) after merging. Not part of equality.
   bool may_be_sliver = false;
+  /// Labelled edges between two faces of equal key that both absorb labels are removed too
+  /// (a column whose cap is a pierced face of revolution: its image's chord-sag band inside
+  /// the column). Not part of equality.
+  bool absorbs_labels = false;
   bool operator==(const FaceKey& o) const {
     return component == o.component && kind == o.kind && column == o.column && level == o.level && sub == o.sub;
   }
