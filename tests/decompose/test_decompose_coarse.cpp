@@ -215,7 +215,9 @@ TEST_CASE("coarse intent, engine5: a band in the slotted disc, the casing group 
     for (auto c : e.groups[t.coarse_group].cells) core = core || e.cells[c].kind == CellKind::kCore;
     if (core) CHECK(t.coarse_divisions % 4 == 0);
   }
-  CHECK(has_warning(e, "coarse intent: no transition band beside column"));
+  // The casing's C6 port column: no band fits (no room), or a planned band is dropped (the
+  // radial column since the pierced-face classification: the material beyond holds columns).
+  CHECK((has_warning(e, "coarse intent: no transition band beside column") || has_warning(e, "coarse intent: band beside column")));
   CHECK(total_volume(e) == Approx(total_volume(r.fine)).epsilon(1e-9));
 }
 
