@@ -336,16 +336,14 @@ std::vector<Quad> mesh_free_region_best(std::vector<Vec2>& nodes, const RegionBo
     masks.push_back(all & ~1u);
     masks.push_back(all);
   }
-  masks.insert(masks.begin(), 0u);
-  for (bool recombine : {true, false})
-    for (std::uint32_t m : masks) {
-      if (best.min >= 0.5) break;
-      if (!recombine && m == 0) continue;  // the first mesh
-      FreeMeshVariant v;
-      v.flip_loops = m;
-      v.recombine = recombine;
-      attempt(v);
-    }
+  // (FreeMeshVariant::recombine is not tried: on discs_c10_c4 its column section made the
+  // swept mesh non-conformal, 6 interface quads, cause not found yet.)
+  for (std::uint32_t m : masks) {
+    if (best.min >= 0.5) break;
+    FreeMeshVariant v;
+    v.flip_loops = m;
+    attempt(v);
+  }
   // Interior lattice: matched to the boundary's own coarse spacing, then denser / sparser.
   double perimeter = 0;
   std::size_t edges = 0;
