@@ -258,31 +258,43 @@ TEST_CASE("rim slots and hub lugs are axial columns", "[decompose]") {
   }
 }
 
-// Known gaps (session 4): the slots' column is open at the rim (its walls end on the free
-// linking side s = 1, which carries the angle list's nodes: "leaves the master sector or crosses
-// a linking side"); the lugs' column is split into sub-strips, but the box lugs united with the
-// faceted hub leave vertices at r 29.995-29.998 beside the r = 30 line, so a segment region's
-// forced mapping degenerates in the profile mesh (mesh_emr throws).
-TEST_CASE("rim slots and hub lugs: the columns mesh complete and clean", "[decompose][mesh][!mayfail]") {
-  for (int which = 0; which < 2; ++which) {
-    INFO((which == 0 ? "slots" : "lugs"));
-    const auto f = which == 0 ? models::make_rim_slots(8, 180, 6.0, 10.0) : models::make_hub_with_lugs(10, 180);
-    const Run r = decompose(single(f.mesh));
-    for (const auto& c : r.fine.cells) CHECK(c.kind != CellKind::kResidual);
-    const EmrMeshResult m = mesh_emr(r.assembly, r.fine, {});
-    std::string warnings;
-    for (const auto& w : m.warnings) warnings += w + "\n";
-    INFO(warnings);
-    CHECK(m.unmeshed_cells.empty());
-    const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
-    CHECK(c.check.inverted == 0);
-    CHECK(c.check.duplicate_nodes == 0);
-    CHECK(c.check.overused_faces == 0);
-    CHECK(c.check.open_boundary_edges == 0);
-    CHECK(c.check.min_scaled_jacobian >= 0.3);
-    CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
-    CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
-  }
+namespace {
+
+// The column of a one-part fixture meshes complete and within the quality bounds.
+void check_column_meshes_clean(const models::Fixture& f) {
+  const Run r = decompose(single(f.mesh));
+  for (const auto& c : r.fine.cells) CHECK(c.kind != CellKind::kResidual);
+  const EmrMeshResult m = mesh_emr(r.assembly, r.fine, {});
+  std::string warnings;
+  for (const auto& w : m.warnings) warnings += w + "\n";
+  INFO(warnings);
+  CHECK(m.unmeshed_cells.empty());
+  const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
+  CHECK(c.check.inverted == 0);
+  CHECK(c.check.duplicate_nodes == 0);
+  CHECK(c.check.overused_faces == 0);
+  CHECK(c.check.open_boundary_edges == 0);
+  CHECK(c.check.min_scaled_jacobian >= 0.3);
+  CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
+  CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
+}
+
+}  // namespace
+
+// The slots' walls end on the free rim (s = 1, a footprint end with no cell across it): the
+// column mesher takes them as walls on that side and splits its arc at their ends. Other
+// tessellations and slot counts too (12 slots on a 96-facet rim, 6 wide slots on 120).
+TEST_CASE("rim slots: the column meshes complete and clean", "[decompose][mesh]") {
+  SECTION("8 slots, 180 rim facets") { check_column_meshes_clean(models::make_rim_slots(8, 180, 6.0, 10.0)); }
+  SECTION("12 slots, 96 rim facets") { check_column_meshes_clean(models::make_rim_slots(12, 96, 4.0, 14.0)); }
+  SECTION("6 slots, 120 rim facets") { check_column_meshes_clean(models::make_rim_slots(6, 120, 8.0, 12.0)); }
+}
+
+// Known gap (session 5): the lugs' column is split into sub-strips, but the box lugs united
+// with the faceted hub leave vertices at r 29.995-29.998 beside the r = 30 line, so a segment
+// region's forced mapping degenerates in the profile mesh (mesh_emr throws).
+TEST_CASE("hub lugs: the column meshes complete and clean", "[decompose][mesh][!mayfail]") {
+  check_column_meshes_clean(models::make_hub_with_lugs(10, 180));
 }
 
 TEST_CASE("bundled hub and casing: the casing shares the C10 group", "[decompose]") {

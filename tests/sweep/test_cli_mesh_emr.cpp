@@ -113,7 +113,9 @@ TEST_CASE("symhex mesh: discs C10/C4 complete and conformal across the mismatche
     check_complete(mesh_model(bundled_example("discs_c10_c4.obj").string(), intent, "emr_discs_c"));
 }
 
-TEST_CASE("symhex mesh: engine5 complete", "[sweep][cli][emr][slow][!mayfail]") {
+// The rim-slot column (walls on the free rim side) and the casing's radial port column (ragged
+// caps) both mesh since session 5.
+TEST_CASE("symhex mesh: engine5 complete", "[sweep][cli][emr][slow]") {
   for (const char* intent : {"fine", "coarse"})
     check_complete(mesh_model(bundled_example("engine5.obj").string(), intent, "emr_engine5_c"));
 }
@@ -208,9 +210,9 @@ TEST_CASE("symhex mesh: a flange with blind holes", "[sweep][cli][emr]") {
   check_fixture_complete("blind", symhex::models::make_blind_holes(8, 180, 24, 6.0));
 }
 
-// Known failure (session 3): the counterbore step is found as a level (two segments), but at
-// --size 3 moving the through hole's loop onto the bottom cap's section inverts a
-// cross-section quad (layer 0, quad 162): the column is left out.
-TEST_CASE("symhex mesh: a flange with counterbored holes", "[sweep][cli][emr][!mayfail]") {
+// The counterbore step is a level (two segments). Its line in the profile is one curve (the
+// step's footprint vertices on it do not piece it), so both segments' layers carry the same
+// spacing, and on the through hole's layers the counterbore's loop follows the blend.
+TEST_CASE("symhex mesh: a flange with counterbored holes", "[sweep][cli][emr]") {
   check_fixture_complete("counterbored", symhex::models::make_counterbored_holes(8, 180, 24, 6.0, 4.0));
 }

@@ -153,9 +153,9 @@ TEST_CASE("coarse hub_casing: bands and the meshed pad column in one conformal m
   CHECK(band_q.share_ge_0_5 >= 0.95);
 }
 
-// engine5: the slotted disc's band beside the rim-slot column.
-// [!mayfail] while the rim-slot column is left out (its walls end on the free rim side).
-TEST_CASE("coarse engine5: the slotted disc's band with its meshed column", "[sweep][coarse][slow][!mayfail]") {
+// engine5: the slotted disc's band beside the rim-slot column (its walls end on the free rim
+// side: split arc, session 5).
+TEST_CASE("coarse engine5: the slotted disc's band with its meshed column", "[sweep][coarse][slow]") {
   const test::DecomposeRun r = test::run_decompose_file(test::bundled_example("engine5.obj").string());
   INFO(warnings_of(r.coarse));
   REQUIRE(!r.coarse.transitions.empty());

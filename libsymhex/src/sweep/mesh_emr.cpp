@@ -426,6 +426,7 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
           in.phase_rad = cg.phase;
           in.size_abs = pm.size_abs;
           in.pattern = true;
+          in.free_sides = detail::find_free_linking_sides(g, col);
           ColumnMeshResult cr = mesh_swept_column(assembly, emr.axis, col, in);
           out.direct_hexahedra += cr.direct_hexahedra;
           out.direct_quadrilaterals += cr.direct_quadrilaterals;

@@ -44,6 +44,34 @@ std::vector<std::uint32_t> ProfileMesh::run_nodes(const CellGraph& g, const std:
   return out;
 }
 
+std::array<bool, 2> find_free_linking_sides(const CellGraph& g, const Column& col) {
+  // Per edge: the material regions using it.
+  std::vector<int> users(g.edges.size(), 0);
+  for (const CellRegion& r : g.regions) {
+    if (r.component < 0) continue;
+    for (const auto& loop : r.loops)
+      for (const EdgeUse& u : loop)
+        if (u.edge >= 0 && u.edge < static_cast<std::int32_t>(users.size())) ++users[u.edge];
+  }
+  const int ns = static_cast<int>(col.substrip_lines.size()) + 1;
+  std::array<bool, 2> out{false, false};
+  for (int end = 0; end < 2; ++end) {
+    // The sub-strip at that end (axial: sub-strip 0 at s = 0; radial: sub-strips run against s).
+    const int sub = (end == 0) != col.radial_strip ? 0 : ns - 1;
+    const int side = end == 0 ? 3 : 1;
+    bool any = false, free = true;
+    for (const ColumnSegment& s : col.segments) {
+      if (s.substrip != sub) continue;
+      for (const EdgeUse& u : s.sides[side]) {
+        any = true;
+        if (u.edge < 0 || u.edge >= static_cast<std::int32_t>(users.size()) || users[u.edge] != 1) free = false;
+      }
+    }
+    out[end] = any && free;
+  }
+  return out;
+}
+
 namespace {
 
 bool cell_is_profiled(const Emr& emr, const CellRegion& r) {
@@ -113,7 +141,14 @@ ProfileMesh mesh_cell_graph(const Assembly& assembly, const Emr& emr, const Prof
     if (protect[v] || incident[v].size() != 2) { is_break[v] = 1; continue; }
     const CellEdge& a = g.edges[incident[v][0]];
     const CellEdge& b = g.edges[incident[v][1]];
-    if (a.labels != b.labels || a.role != b.role) { is_break[v] = 1; continue; }
+    // Cuts through material (linking, transverse, other cuts) without labels are one curve
+    // through a straight vertex between them (a level line pieced by a footprint's vertices:
+    // the counterbore's step), so the nodes along it are spaced by the curve, not the pieces.
+    auto cut_like = [](CellEdgeRole r) {
+      return r == CellEdgeRole::kLinking || r == CellEdgeRole::kTransverse || r == CellEdgeRole::kCut;
+    };
+    const bool same_role = a.role == b.role || (a.labels.empty() && cut_like(a.role) && cut_like(b.role));
+    if (a.labels != b.labels || !same_role) { is_break[v] = 1; continue; }
     // Turn angle: incoming direction of a (towards v) against outgoing direction of b.
     const Vec2 da = edge_direction(g, incident[v][0], a.vertices[0] == static_cast<std::int32_t>(v));
     const Vec2 db = edge_direction(g, incident[v][1], b.vertices[0] == static_cast<std::int32_t>(v));

@@ -288,7 +288,11 @@ std::string column_name(const Column& column) { return "column " + std::to_strin
 struct Wall {
   std::int32_t component = -1;
   std::vector<Vec2> uv;
+  std::array<int, 2> line{0, 0};  // per end: the sub-strip line index, or kArc0 / kArc1
 };
+
+// Wall ends on a free linking side: the s = 0 arc (sides[3]) or the s = 1 arc (sides[1]).
+constexpr int kArc0 = -1, kArc1 = -2;
 
 // The pieces of an open section curve (s, θ) that leave the sub-strip lines `hug_s` (s values,
 // within `d` of one: hugging the line, i.e. the free surface or interface along it), each
@@ -471,32 +475,48 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     const auto curves = slice_by_revolved_polyline(comp.mesh, axis, mid, theta_b, theta_e);
     // Side by side: the sub-strip lines' s on this layer, and s = 0, 1 (open pieces hugging
     // them are those surfaces; the pieces between two lines are walls).
+    // A free linking side (no cell across it) is one more such line: walls ending on it (rim
+    // slots) split its arc.
     std::vector<double> hug_s;
-    double mid_len = 0;
+    std::vector<int> hug_line;  // per hug_s: the sub-strip line index, or kArc0 / kArc1
     if (side_by_side) {
       std::vector<double> acc(mid.size(), 0.0);
       for (std::size_t i = 1; i < mid.size(); ++i) acc[i] = acc[i - 1] + norm(mid[i] - mid[i - 1]);
-      mid_len = acc.back();
-      for (int i : input.substrip_nodes) hug_s.push_back(acc[i] / mid_len);
+      const double mid_len = acc.back();
+      for (std::size_t i = 0; i < input.substrip_nodes.size(); ++i) {
+        hug_s.push_back(acc[input.substrip_nodes[i]] / mid_len);
+        hug_line.push_back(static_cast<int>(i));
+      }
     }
+    if (input.free_sides[0]) { hug_s.push_back(0.0); hug_line.push_back(kArc0); }
+    if (input.free_sides[1]) { hug_s.push_back(1.0); hug_line.push_back(kArc1); }
+    auto line_u = [&](int code) { return code >= 0 ? plane.U[input.substrip_nodes[code]] : code == kArc0 ? U0 : UC; };
     for (const SectionCurve& c : curves) {
-      if (!c.closed && side_by_side && !hugs_linking_side(c, mid)) {
+      if (!c.closed && !hug_s.empty() && !hugs_linking_side(c, mid)) {
         std::vector<std::vector<Vec2>> pieces;
         std::vector<std::array<int, 2>> ends;
-        std::vector<double> lines = hug_s;
-        if (!split_at_lines(c, lines, 0.01, pieces, ends))
+        if (!split_at_lines(c, hug_s, 0.01, pieces, ends))
           throw GeometryError(name + ": component '" + comp.name + "' in segment " + std::to_string(g) +
                               ": a feature of the section leaves the master sector or crosses a linking side (near s = " +
                               std::to_string(c.points.front().x) + ", θ = " + std::to_string(c.points.front().y) + ")");
         for (std::size_t w = 0; w < pieces.size(); ++w) {
           Wall wall;
           wall.component = seg.component;
-          for (const Vec2& p : pieces[w]) wall.uv.push_back({plane.u_of_t(t_of_s(mid, p.x)), plane.v_of_theta(p.y)});
-          wall.uv.front().x = plane.U[input.substrip_nodes[ends[w][0]]];
-          wall.uv.back().x = plane.U[input.substrip_nodes[ends[w][1]]];
+          for (const Vec2& p : pieces[w]) {
+            const Vec2 q{plane.u_of_t(t_of_s(mid, p.x)), plane.v_of_theta(p.y)};
+            if (wall.uv.empty() || norm(q - wall.uv.back()) > tol.floor_abs()) wall.uv.push_back(q);
+            else if (&p == &pieces[w].back()) wall.uv.back() = q;  // keep the end exact
+          }
+          if (wall.uv.size() < 2) continue;
+          wall.line = {hug_line[ends[w][0]], hug_line[ends[w][1]]};
+          wall.uv.front().x = line_u(wall.line[0]);
+          wall.uv.back().x = line_u(wall.line[1]);
           // One orientation: from the lower line (same line: the lower V) up.
-          if (ends[w][0] > ends[w][1] || (ends[w][0] == ends[w][1] && wall.uv.front().y > wall.uv.back().y))
+          const double ua = wall.uv.front().x, ub = wall.uv.back().x;
+          if (ua > ub || (ua == ub && wall.uv.front().y > wall.uv.back().y)) {
             std::reverse(wall.uv.begin(), wall.uv.end());
+            std::swap(wall.line[0], wall.line[1]);
+          }
           bool dup = false;
           for (const Wall& o : walls)
             if (norm(o.uv.front() - wall.uv.front()) <= dup_tol && norm(o.uv.back() - wall.uv.back()) <= dup_tol &&
@@ -555,9 +575,18 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   // ---- the cross-section's planar graph -------------------------------------------------
   QuadMeshInput qin;
   qin.size = input.size_abs;
-  // Curves: 0-3 the sector's sides (stacked columns; side by side they are split at the
-  // sub-strip lines: side_curves lists the pieces of each), then one per feature loop, then
-  // (side by side) the sub-strip line pieces and the walls.
+  // Curves: 0-3 the sector's sides (stacked columns without walls), then one per feature
+  // loop. With sub-strip lines or walls the graph is traced: the periodic sides split at the
+  // sub-strip lines, the arcs of free linking sides at the walls' ends (side_curves lists the
+  // pieces of each side), then the loops, the walls, the sub-strip line pieces and the pieces
+  // of split arcs.
+  const bool traced = side_by_side || !walls.empty();
+  std::array<bool, 2> arc_split{false, false};  // the s = 0 / s = 1 arc holds wall ends
+  for (const Wall& w : walls)
+    for (int code : w.line) {
+      if (code == kArc0) arc_split[0] = true;
+      if (code == kArc1) arc_split[1] = true;
+    }
   std::array<std::vector<int>, 4> side_curves{std::vector<int>{0}, {1}, {2}, {3}};
   std::vector<int> loop_curve(loops.size());
   for (std::size_t l = 0; l < loops.size(); ++l) loop_curve[l] = static_cast<int>(4 + l);
@@ -590,7 +619,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     for (int q = K - 1; q >= 1; --q) c3.nodes.push_back({U0, plane.v_of_theta(theta_unwrapped(j0 + q))});
     c3.name = name + " arc s = 0";
     qin.curves = {c0, c1, c2, c3};
-    if (side_by_side) {
+    if (traced) {
       // The periodic sides split at the sub-strip lines' layer nodes.
       qin.curves.clear();
       std::vector<int> cut{0};
@@ -614,8 +643,10 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         side_curves[0].push_back(static_cast<int>(qin.curves.size()));
         qin.curves.push_back(std::move(a));
       }
-      side_curves[1].push_back(static_cast<int>(qin.curves.size()));
-      qin.curves.push_back(c1);
+      if (!arc_split[1]) {
+        side_curves[1].push_back(static_cast<int>(qin.curves.size()));
+        qin.curves.push_back(c1);
+      }
       for (std::size_t i = cut.size() - 1; i >= 1; --i) {
         Curve a;
         a.start = p1[i];
@@ -626,8 +657,10 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         side_curves[2].push_back(static_cast<int>(qin.curves.size()));
         qin.curves.push_back(std::move(a));
       }
-      side_curves[3].push_back(static_cast<int>(qin.curves.size()));
-      qin.curves.push_back(c3);
+      if (!arc_split[0]) {
+        side_curves[3].push_back(static_cast<int>(qin.curves.size()));
+        qin.curves.push_back(c3);
+      }
       const int base_curves = static_cast<int>(qin.curves.size());
       for (std::size_t l = 0; l < loops.size(); ++l) loop_curve[l] = base_curves + static_cast<int>(l);
       // Sub-strip lines from θ0 to θ1, split where walls end on them.
@@ -647,18 +680,20 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     c.name = name + " loop " + std::to_string(l) + " of '" + assembly.components[loops[l].component].name + "'";
     qin.curves.push_back(std::move(c));
   }
-  if (side_by_side) {
-    // Sub-strip line pieces between the walls' ends, the walls, then the faces of that graph.
+  if (traced) {
+    // Sub-strip line pieces between the walls' ends, the walls, the pieces of split arcs, then
+    // the faces of that graph.
     const double lm = std::max(margin, 1e-9 * (UC - U0));
-    std::vector<std::vector<std::pair<double, int>>> on_line(line_points.size());  // (V, point)
+    const std::size_t nlines = line_points.size();
+    // (V, point) per sub-strip line, then the s = 0 and the s = 1 arc.
+    std::vector<std::vector<std::pair<double, int>>> on_line(nlines + 2);
     for (std::size_t w = 0; w < walls.size(); ++w) {
       int ends[2];
       for (int e = 0; e < 2; ++e) {
         const Vec2 q = e == 0 ? walls[w].uv.front() : walls[w].uv.back();
-        int li = -1;
-        for (std::size_t i = 0; i < input.substrip_nodes.size(); ++i)
-          if (plane.U[input.substrip_nodes[i]] == q.x) li = static_cast<int>(i);
-        if (li < 0) throw InternalError(name + ": a wall does not end on a sub-strip line");
+        const int code = walls[w].line[e];
+        const int li = code >= 0 ? code : static_cast<int>(nlines) + (code == kArc0 ? 0 : 1);
+        if (li < 0 || li >= static_cast<int>(on_line.size())) throw InternalError(name + ": a wall does not end on a sub-strip line");
         if (!(q.y > V0 + lm && q.y < V1 - lm))
           throw GeometryError(name + ": a wall of component '" + assembly.components[walls[w].component].name +
                               "' ends on the master sector's periodic side");
@@ -696,6 +731,29 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         qin.curves.push_back(std::move(c));
       }
     }
+    // Split arcs: free pieces between the walls' ends (no cell across them shares their
+    // nodes), sized like the loops for the arc's radius. s = 1 runs from point 1 (V0) to 2
+    // (V1), s = 0 from point 3 (V1) to 0 (V0).
+    for (int a = 0; a < 2; ++a) {
+      if (!arc_split[a]) continue;
+      auto& ol = on_line[nlines + a];
+      std::sort(ol.begin(), ol.end());
+      std::vector<int> pts{a == 1 ? 1 : 0};
+      for (const auto& [v, pt] : ol) pts.push_back(pt);
+      pts.push_back(a == 1 ? 2 : 3);
+      if (a == 0) std::reverse(pts.begin(), pts.end());
+      const double r_arc = point_at(ref, a == 1 ? C : 0).x;
+      for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+        Curve c;
+        c.start = pts[k];
+        c.end = pts[k + 1];
+        c.mode = CurveMode::kFree;
+        c.size = input.size_abs * plane.rref / r_arc;
+        c.name = name + " arc s = " + std::to_string(a) + " piece " + std::to_string(k);
+        side_curves[a == 1 ? 1 : 3].push_back(static_cast<int>(qin.curves.size()));
+        qin.curves.push_back(std::move(c));
+      }
+    }
     std::vector<int> use;
     for (const auto& sc : side_curves) use.insert(use.end(), sc.begin(), sc.end());
     use.insert(use.end(), fixed_curves.begin(), fixed_curves.end());
@@ -721,7 +779,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     }
   }
   {
-    if (!side_by_side) {
+    if (!traced) {
       Region outer;
       outer.loops.push_back({{0, false}, {1, false}, {2, false}, {3, false}});
       for (std::size_t l = 0; l < loops.size(); ++l)
@@ -754,7 +812,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       qin = qin0;
       for (std::size_t l = 0; l < loops.size(); ++l) qin.curves[loop_curve[l]].size *= factor;
       for (std::size_t r = 0; r < qin.regions.size(); ++r)
-        if (r > 0 || side_by_side) qin.regions[r].size *= factor;
+        if (r > 0 || traced) qin.regions[r].size *= factor;
       if (factor < 1) qin.size *= factor;
       try {
         qm = mesh_quad_regions(qin);
@@ -777,7 +835,8 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       side_nodes[c].insert(side_nodes[c].end(), ids.begin() + (side_nodes[c].empty() ? 0 : 1), ids.end());
     }
   if (side_nodes[0].size() != static_cast<std::size_t>(C + 1) || side_nodes[2].size() != static_cast<std::size_t>(C + 1) ||
-      side_nodes[1].size() != static_cast<std::size_t>(K + 1) || side_nodes[3].size() != static_cast<std::size_t>(K + 1))
+      (!arc_split[1] && side_nodes[1].size() != static_cast<std::size_t>(K + 1)) ||
+      (!arc_split[0] && side_nodes[3].size() != static_cast<std::size_t>(K + 1)))
     throw InternalError(name + ": the quad mesher changed a prescribed boundary count");
 
   // A 3D point on (or next to) the revolution of `poly` -> (U, V).
@@ -840,7 +899,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   std::vector<int> int_t(N, -1);           // t exactly a layer node index
   std::vector<char> side1(N, 0);
   std::vector<std::uint32_t> partner(N);
-  std::vector<char> on_boundary(N, 0), on_loop(N, 0);
+  std::vector<char> on_boundary(N, 0);
   for (std::size_t j = 0; j < N; ++j) {
     t_tm[j] = plane.t_of_u(base[j].x);
     th_tm[j] = plane.theta_of_v(base[j].y);
@@ -859,13 +918,18 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     side1[b] = 1;
     partner[b] = side_nodes[0][C - q];
   }
-  for (int q = 0; q <= K; ++q) {
+  // Arcs: the list nodes, or (split arcs of free sides) free nodes between the corners,
+  // which keep their list nodes from the periodic sides.
+  const int n1 = static_cast<int>(side_nodes[1].size()) - 1, n3 = static_cast<int>(side_nodes[3].size()) - 1;
+  for (int q = 0; q <= n1; ++q) {
     const auto a = side_nodes[1][q];
     int_t[a] = C;
-    list_idx[a] = q;
+    if (!arc_split[1]) list_idx[a] = q;
+  }
+  for (int q = 0; q <= n3; ++q) {
     const auto b = side_nodes[3][q];
     int_t[b] = 0;
-    list_idx[b] = K - q;
+    if (!arc_split[0]) list_idx[b] = K - q;
   }
   for (int c = 0; c < 4; ++c)
     for (auto v : side_nodes[c]) on_boundary[v] = 1;
@@ -880,8 +944,6 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     if (int_t[j] >= 0) t_tm[j] = int_t[j];
     if (list_idx[j] >= 0) th_tm[j] = theta_unwrapped(j0 + list_idx[j]);
   }
-  for (std::size_t l = 0; l < loops.size(); ++l)
-    for (auto v : qm.curve_nodes[loop_curve[l]]) on_loop[v] = 1;
 
   // ---- per layer: feature loops moved onto the layer's own section, interior blended -----
   // Layer k's positions in the plane (only layers where some loop moves get their own).
@@ -915,11 +977,13 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   };
 
   // The harmonic blend: graph Laplacian over quad edges, Dirichlet on the outer boundary
-  // (which never moves) and on the loops (moved), solved for the rest. Factorised once.
-  std::vector<int> unknown(N, -1);
-  int n_unknown = 0;
-  for (std::size_t j = 0; j < N; ++j)
-    if (!on_boundary[j] && !on_loop[j]) unknown[j] = n_unknown++;
+  // (which never moves) and on the loops the layer has (moved onto its section), solved for
+  // the rest, loops without a section on the layer included (a counterbore's wide loop on the
+  // through hole's layers follows the hole instead of pinning the ring between them).
+  // Factorised once per set of matched loops.
+  std::vector<int> node_loop(N, -1);
+  for (std::size_t l = 0; l < loops.size(); ++l)
+    for (auto v : qm.curve_nodes[loop_curve[l]]) node_loop[v] = static_cast<int>(l);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
   for (const Quad& q : tm.quads)
     for (int c = 0; c < 4; ++c) {
@@ -933,8 +997,22 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   std::vector<double> edge_w(edges.size());
   for (std::size_t e = 0; e < edges.size(); ++e)
     edge_w[e] = 1.0;
-  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver;
-  auto factorise = [&]() {
+  struct Blend {
+    std::vector<int> unknown;
+    int n_unknown = 0;
+    std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver;
+  };
+  std::map<std::vector<char>, Blend> blends;  // keyed by the matched loops
+  auto blend_for = [&](const std::vector<char>& matched) -> Blend& {
+    auto it = blends.find(matched);
+    if (it != blends.end()) return it->second;
+    Blend& bl = blends[matched];
+    bl.unknown.assign(N, -1);
+    for (std::size_t j = 0; j < N; ++j)
+      if (!on_boundary[j] && (node_loop[j] < 0 || !matched[node_loop[j]])) bl.unknown[j] = bl.n_unknown++;
+    const std::vector<int>& unknown = bl.unknown;
+    const int n_unknown = bl.n_unknown;
+    if (n_unknown == 0) return bl;
     std::vector<Eigen::Triplet<double>> trip;
     std::vector<double> diag(n_unknown, 0.0);
     for (std::size_t e = 0; e < edges.size(); ++e) {
@@ -950,13 +1028,15 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     for (int i = 0; i < n_unknown; ++i) trip.emplace_back(i, i, diag[i]);
     Eigen::SparseMatrix<double> A(n_unknown, n_unknown);
     A.setFromTriplets(trip.begin(), trip.end());
-    solver = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(A);
-    if (solver->info() != Eigen::Success) throw InternalError(name + ": the blending system is singular");
+    bl.solver = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(A);
+    if (bl.solver->info() != Eigen::Success) throw InternalError(name + ": the blending system is singular");
+    return bl;
   };
 
   const double move_tol = tol.floor_abs();
   for (int k = 0; k <= L; ++k) {
     std::vector<Vec2> disp(N, Vec2{0, 0});
+    std::vector<char> matched(loops.size(), 0);
     bool any = false;
     for (std::size_t l = 0; l < loops.size(); ++l) {
       const FeatureLoop& tl = loops[l];
@@ -994,6 +1074,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         if (match) break;
       }
       if (!match) continue;
+      matched[l] = 1;
       const auto& ids = qm.curve_nodes[loop_curve[l]];
       // The layer's start: its closest 3D point to the template's start node shifted by the
       // loops' perimeter centroids; nodes at the template's 3D arc-length fractions.
@@ -1006,9 +1087,11 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       }
     }
     if (!any) continue;
-    if (!solver && n_unknown > 0) factorise();
+    const Blend& bl = blend_for(matched);
+    const std::vector<int>& unknown = bl.unknown;
     std::vector<Vec2> x(N);
-    if (n_unknown > 0) {
+    if (bl.n_unknown > 0) {
+      const int n_unknown = bl.n_unknown;
       Eigen::VectorXd bu = Eigen::VectorXd::Zero(n_unknown), bv = Eigen::VectorXd::Zero(n_unknown);
       for (std::size_t e = 0; e < edges.size(); ++e) {
         const auto [a, b] = edges[e];
@@ -1022,7 +1105,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
           bv[unknown[b]] += w * disp[a].y;
         }
       }
-      const Eigen::VectorXd du = solver->solve(bu), dv = solver->solve(bv);
+      const Eigen::VectorXd du = bl.solver->solve(bu), dv = bl.solver->solve(bv);
       for (std::size_t j = 0; j < N; ++j)
         if (unknown[j] >= 0) disp[j] = {du[unknown[j]], dv[unknown[j]]};
     }

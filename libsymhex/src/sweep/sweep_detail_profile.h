@@ -2,6 +2,7 @@
 // The cell graph of an EMR quad-meshed once (DESIGN.md conformity rule 1): the input built
 // from the graph, the mesh, and the maps from graph edges and regions to its curves, nodes
 // and quads.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,6 +50,12 @@ struct ProfileMesh {
 /// between their four side corners. Revolve regions missing the quality bounds trigger the
 /// free mesher, then the size × 0.75, at most max_refinements times.
 ProfileMesh mesh_cell_graph(const Assembly& assembly, const Emr& emr, const ProfileMeshOptions& options);
+
+/// Whether the column's s = 0 (sides[3]) and s = 1 (sides[1]) linking sides have no cell
+/// across them: every edge of those sides (stacked: of every segment; side by side: of the
+/// segments in the outermost sub-strip at that end) bounds no other material region of the
+/// graph (free surface, or the end of a footprint on the free surface: a slotted rim).
+std::array<bool, 2> find_free_linking_sides(const CellGraph& graph, const Column& column);
 
 /// The start vertex of an edge use.
 inline std::int32_t use_start(const CellGraph& g, const EdgeUse& u) {

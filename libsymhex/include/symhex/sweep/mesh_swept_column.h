@@ -4,6 +4,7 @@
 /// angular group's nodes on every arc, swept through the layers of the column's mapped
 /// (r, z) mesh, masked per (quad, layer, component), then patterned by rotation (and
 /// reflection) into all `order` sectors.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct ColumnMeshInput {
   /// θ1, and open section curves between two of them (pad walls, slot walls) as curves too.
   std::vector<std::int32_t> layer_level;
   std::vector<std::int32_t> substrip_nodes;
+  /// Linking sides that are free surface of the column's components on every layer (no cell
+  /// across them): [0] the s = 0 end (sides[3]), [1] the s = 1 end (sides[1]). Open section
+  /// curves ending on such a side are walls (rim slots open at the free side): its arc is
+  /// then split at the walls' ends and its nodes are free (list nodes only at the corners).
+  std::array<bool, 2> free_sides{false, false};
 };
 
 struct ColumnMeshResult {
