@@ -57,17 +57,6 @@ void force_angle_divisions(Emr& emr, int M) {
   }
 }
 
-const char* kind_name(CellKind k) {
-  switch (k) {
-    case CellKind::kRevolve: return "revolve";
-    case CellKind::kSector: return "sector";
-    case CellKind::kCore: return "core";
-    case CellKind::kTransition: return "transition";
-    case CellKind::kResidual: return "residual";
-  }
-  return "?";
-}
-
 Json check_json(const CheckAgainstResult& chk) {
   const CheckResult& c = chk.check;
   return {{"hexahedra", c.hexahedra},
@@ -152,7 +141,7 @@ int run_mesh(const std::vector<std::string>& argv) {
     for (const EmrCell& c : emr.cells) {
       core_cells += c.kind == CellKind::kCore;
       const bool meshed = std::find(er.unmeshed_cells.begin(), er.unmeshed_cells.end(), c.id) == er.unmeshed_cells.end();
-      Json j = {{"id", c.id}, {"component", c.component}, {"kind", kind_name(c.kind)}, {"order", c.order},
+      Json j = {{"id", c.id}, {"component", c.component}, {"kind", cell_kind_name(c.kind)}, {"order", c.order},
                 {"volume", c.volume}, {"angular_group", c.angular_group}, {"meshed", meshed}};
       if (!c.note.empty()) j["note"] = c.note;
       cells.push_back(j);
