@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "core/point_grid.h"
 #include "symhex/core/error.h"
 #include "symhex/quadmesh/mesh_disc_ogrid.h"
 
@@ -209,18 +210,6 @@ std::vector<std::uint32_t> boundary_nodes(const HexMesh& m) {
   return out;
 }
 
-struct CellKey {
-  std::int64_t i, j, k;
-  bool operator==(const CellKey& o) const { return i == o.i && j == o.j && k == o.k; }
-};
-struct CellKeyHash {
-  std::size_t operator()(const CellKey& c) const {
-    std::uint64_t h = static_cast<std::uint64_t>(c.i) * 0x9E3779B97F4A7C15ull;
-    h ^= static_cast<std::uint64_t>(c.j) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-    h ^= static_cast<std::uint64_t>(c.k) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    return static_cast<std::size_t>(h);
-  }
-};
 }  // namespace
 
 HexMesh join_pieces(std::vector<HexMesh>& pieces, double tol, std::size_t* merged) {
@@ -236,34 +225,23 @@ HexMesh join_pieces(std::vector<HexMesh>& pieces, double tol, std::size_t* merge
   for (std::size_t p = 0; p < pieces.size(); ++p) offset[p + 1] = offset[p] + static_cast<std::uint32_t>(pieces[p].nodes.size());
   std::vector<std::uint32_t> rep(total_nodes);
   for (std::uint32_t i = 0; i < total_nodes; ++i) rep[i] = i;
-  const double cell = tol > 0 ? 2.0 * tol : 1e-300, tol2 = tol * tol;
-  auto key_of = [&](const Vec3& p) {
-    return CellKey{static_cast<std::int64_t>(std::floor(p.x / cell)), static_cast<std::int64_t>(std::floor(p.y / cell)),
-                   static_cast<std::int64_t>(std::floor(p.z / cell))};
+  const double tol2 = tol * tol;
+  PointGrid grid(tol);
+  auto piece_of = [&](std::uint32_t g) {
+    return static_cast<std::size_t>(std::upper_bound(offset.begin(), offset.end(), g) - offset.begin() - 1);
   };
-  struct Entry { std::uint32_t global; std::uint32_t piece; };
-  std::unordered_map<CellKey, std::vector<Entry>, CellKeyHash> grid;
   if (pieces.size() > 1)
     for (std::size_t p = 0; p < pieces.size(); ++p) {
       const auto bn = boundary_nodes(pieces[p]);
       for (std::uint32_t v : bn) {
         const Vec3& x = pieces[p].nodes[v];
-        const CellKey k = key_of(x);
         const std::uint32_t g = offset[p] + v;
-        std::uint32_t found = g;
-        for (int di = -1; di <= 1 && found == g; ++di)
-          for (int dj = -1; dj <= 1 && found == g; ++dj)
-            for (int dk = -1; dk <= 1 && found == g; ++dk) {
-              auto it = grid.find({k.i + di, k.j + dj, k.k + dk});
-              if (it == grid.end()) continue;
-              for (const Entry& e : it->second) {
-                if (e.piece == p) continue;
-                const std::size_t q = std::upper_bound(offset.begin(), offset.end(), e.global) - offset.begin() - 1;
-                if (squared_norm(pieces[q].nodes[e.global - offset[q]] - x) <= tol2) { found = e.global; break; }
-              }
-            }
-        rep[g] = found;
-        if (found == g) grid[k].push_back({g, static_cast<std::uint32_t>(p)});
+        const std::uint32_t found = grid.find(x, [&](std::uint32_t e) {
+          const std::size_t q = piece_of(e);
+          return q != p && squared_norm(pieces[q].nodes[e - offset[q]] - x) <= tol2;
+        });
+        rep[g] = found == PointGrid::kNone ? g : found;
+        if (found == PointGrid::kNone) grid.insert(x, g);
       }
     }
   std::vector<std::uint32_t> index(total_nodes, UINT32_MAX);
