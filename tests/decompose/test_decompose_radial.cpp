@@ -146,12 +146,12 @@ TEST_CASE("ported rings (C4, C5, C6) mesh complete and conformal, volume within 
   for (const PortedRing& p : kMeshedRings) check_ring_mesh(p, false);
 }
 
-// Known shortfalls, kept visible. Measured (this tree, default size): C4 min scaled Jacobian
-// 0.24-0.31 (94.99 % >= 0.5), C5 0.505, C6 0.272: the cross-section's quads between the port
-// loop and a linking side, and the one-to-one sweep's first band at the bore. The single port
-// (n = 1) is left out: moving the bore layer's port loop inverts a quad of the 360 degree
-// cross-section.
-TEST_CASE("ported rings mesh within the quality bounds, and a single port meshes", "[decompose][radial][mesh][!mayfail]") {
+// Measured (session 6, default size), min scaled Jacobian before / after the column mesher
+// maps the cross-section onto each layer by conformal arc length (the outer cap row is pieced
+// at the port's footprint vertices, so by node index the section was squeezed there) and
+// blends loops by similarity + improvement: C4 0.238 (94.99 % >= 0.5) / 0.500 (99.9 %),
+// C5 0.412 / 0.505, C6 0.272 / 0.414 (99.2 %), the single port (n = 1) 0.457 / 0.502.
+TEST_CASE("ported rings mesh within the quality bounds, and a single port meshes", "[decompose][radial][mesh]") {
   for (const PortedRing& p : kMeshedRings) check_ring_mesh(p, true);
   check_ring_mesh({1, 180, 48, M_PI / 48, 0.0}, true);
 }

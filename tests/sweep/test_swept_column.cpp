@@ -291,6 +291,43 @@ TEST_CASE("swept column: a single port (n = 1) is one 360° cell", "[sweep][colu
   check_arc_nodes(res.mesh, r0, r1, M, M_PI);
 }
 
+// Layers with the same line but other node spacing (a cap row pieced at footprint vertices):
+// the cross-section maps onto every layer at the same conformal fraction of the line, not to
+// the same node index, so the straight holes' walls stay straight (every node keeps its (x, y)
+// from layer to layer within 2 % of the size) and the quality is that of the uniform layers.
+TEST_CASE("swept column: layers spaced unlike the middle layer keep the sweep straight", "[sweep][column]") {
+  const int n = 8, hs = 24;
+  const auto f = models::make_flange(n, 96, hs);
+  Assembly a;
+  a.components.push_back({"flange", "", 0, f.mesh});
+  const double r0 = 34, r1 = 46, size = 1.5, phase = M_PI / n;
+  const int M = n * static_cast<int>(std::ceil(2 * M_PI * 40 / (n * size)));
+  const Column col = make_column(n, phase, {0}, SweepKind::kAxial);
+  const int C = 8, L = 6;
+  ColumnMeshInput in = axial_layers(r0, r1, C, levels(0, 10, L), std::vector<std::int32_t>(L, 0), M, phase, size);
+  // The caps' interior nodes crowd towards r0 (fraction u²), the middle layers stay uniform.
+  for (int k : {0, L})
+    for (int i = 1; i < C; ++i) in.layers[k][i].x = r0 + (r1 - r0) * std::pow(static_cast<double>(i) / C, 2);
+  in.pattern = false;
+  const ColumnMeshResult res = mesh_swept_column(a, Axis{}, col, in);
+  const CheckResult c = check_hex_mesh(res.mesh);
+  INFO("min SJ " << c.min_scaled_jacobian << " >= 0.5 " << c.share_scaled_jacobian_ge_0_5);
+  CHECK(c.inverted == 0);
+  CHECK(c.min_scaled_jacobian >= 0.45);
+  CHECK(c.share_scaled_jacobian_ge_0_5 >= 0.95);
+  // By node index the crowded caps would shift nodes by up to (r1 - r0)/4 = 3 against the
+  // middle layers; by arc length only the piecewise-linear U of each layer differs (chords of
+  // ln r between nodes spaced otherwise, and the loops' re-sliced nodes with them).
+  double shift = 0;
+  for (const Hex& h : res.mesh.hexes)
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 p = res.mesh.nodes[h[i]], q = res.mesh.nodes[h[4 + i]];
+      shift = std::max(shift, std::hypot(p.x - q.x, p.y - q.y));
+    }
+  WARN("largest (x, y) shift of a node between layers " << shift);
+  CHECK(shift <= 0.02 * size);
+}
+
 TEST_CASE("swept column: blind holes are masked out in the drilled segment only", "[sweep][column]") {
   const int n = 8, hs = 24;
   const double depth = 6, zb = 10 - depth;
@@ -434,10 +471,12 @@ ColumnMeshResult mesh_chamfered(TriangleMesh& plate, int hs) {
 }
 }  // namespace
 
-// Known shortfall: the harmonic blend squeezes the first ring of quads round the growing
-// loop (45° chamfer, loop radius 4 -> 6 over two layers of thickness 1 with size 1.5): min
-// scaled Jacobian measured 0.078 (99.8 % of hexes >= 0.5). Kept visible, not failing.
-TEST_CASE("swept column: the chamfered hole meets the quality bounds", "[sweep][column][!mayfail]") {
+// The loop grows from radius 4 to 6 over two layers of thickness 1 (45° chamfer, size 1.5).
+// Measured min scaled Jacobian: 0.078 with the plain harmonic blend of the loop displacements
+// (the first ring of quads squeezed against the unmoved interior), 0.335 (99.85 % >= 0.5) with
+// the similarity part of each loop's displacement carried by its harmonic weight and the
+// node-wise improvement of the worst hexes on the moved layers.
+TEST_CASE("swept column: the chamfered hole meets the quality bounds", "[sweep][column]") {
   TriangleMesh plate;
   const ColumnMeshResult res = mesh_chamfered(plate, 32);
   const CheckResult c = check_hex_mesh(res.mesh);
@@ -462,10 +501,10 @@ TEST_CASE("swept column: a chamfered hole (oblique: loop nodes follow the cone, 
     const double r = std::hypot(p.x, p.y);
     return std::abs(r - r0) < 1e-9 || std::abs(r - r1) < 1e-9;
   });
-  // Conformal and valid; the quality bounds are the [!mayfail] case above.
+  // Conformal and valid; the quality bounds also in the case above.
   CHECK(fig.check.ok());
   CHECK(fig.check.inverted == 0);
-  CHECK(fig.check.min_scaled_jacobian > 0.05);
+  CHECK(fig.check.min_scaled_jacobian >= 0.3);
   CHECK(fig.check.share_scaled_jacobian_ge_0_5 >= 0.95);
   const double a1 = models::regular_polygon_area(4, hs), a2 = models::regular_polygon_area(6, hs);
   const double v_in = M_PI * (r1 * r1 - r0 * r0) * 10 - (a1 * 8 + 2.0 / 3.0 * (a1 + a2 + std::sqrt(a1 * a2)));

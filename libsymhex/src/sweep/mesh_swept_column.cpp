@@ -157,12 +157,92 @@ struct SectionPlane {
   double theta_of_v(double v) const { return theta_mid + v / rref; }
 };
 
+// A layer's U coordinate per node index t (piecewise linear between nodes): the reference
+// layer's own table, or another layer's conformal arc length fitted onto it between anchors.
+struct UMap {
+  std::vector<double> U;
+
+  double u_of_t(double t) const {
+    const int C = static_cast<int>(U.size()) - 1;
+    if (t <= 0) return U[0];
+    if (t >= C) return U[C];
+    const int i = std::min(static_cast<int>(std::floor(t)), C - 1);
+    const double f = t - i;
+    return U[i] * (1 - f) + U[i + 1] * f;
+  }
+  double t_of_u(double u) const {
+    const int C = static_cast<int>(U.size()) - 1;
+    if (u <= U[0]) return 0;
+    if (u >= U[C]) return C;
+    int i = static_cast<int>(std::upper_bound(U.begin(), U.end(), u) - U.begin()) - 1;
+    i = std::clamp(i, 0, C - 1);
+    return i + (u - U[i]) / (U[i + 1] - U[i]);
+  }
+};
+
+// Node-wise improvement: each node of `nodes` (in that order: deterministic) goes to the best of
+// a few candidates (towards its edge neighbours' mean, towards pull[j] when given, small steps
+// along the axes and diagonals) when that raises quality_at(j, position), the minimum quality of
+// the elements around it; commit(j) is told. Returns the number of moves.
+template <class QualityAt, class Commit>
+std::size_t improve_nodes(std::vector<Vec2>& x, const std::vector<std::uint32_t>& nodes,
+                          const std::vector<std::vector<std::uint32_t>>& nbrs, const std::vector<Vec2>* pull,
+                          QualityAt quality_at, Commit commit, int passes) {
+  std::size_t moves = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    std::size_t moved = 0;
+    for (std::uint32_t j : nodes) {
+      if (nbrs[j].empty()) continue;
+      const Vec2 x0 = x[j];
+      Vec2 lap{0, 0};
+      double h = 0;
+      for (std::uint32_t o : nbrs[j]) {
+        lap = lap + x[o];
+        h += norm(x[o] - x0);
+      }
+      lap = lap * (1.0 / static_cast<double>(nbrs[j].size()));
+      h /= static_cast<double>(nbrs[j].size());
+      double best_q = quality_at(j, x0);
+      Vec2 best = x0;
+      auto consider = [&](const Vec2& c) {
+        const double q = quality_at(j, c);
+        if (q > best_q + 1e-9) {
+          best_q = q;
+          best = c;
+        }
+      };
+      std::vector<Vec2> goals{lap};
+      if (pull) {
+        goals.push_back((*pull)[j]);
+        goals.push_back((lap + (*pull)[j]) * 0.5);
+      }
+      for (const Vec2& g : goals)
+        for (double a : {1.0, 0.5, 0.25}) consider(x0 + (g - x0) * a);
+      for (double d : {0.2, 0.08, 0.03}) {
+        const Vec2 c = best;
+        for (const Vec2 dir : {Vec2{1, 0}, Vec2{-1, 0}, Vec2{0, 1}, Vec2{0, -1}, Vec2{0.7071, 0.7071}, Vec2{-0.7071, 0.7071},
+                               Vec2{0.7071, -0.7071}, Vec2{-0.7071, -0.7071}})
+          consider(c + dir * (d * h));
+      }
+      if (!(best == x0)) {
+        x[j] = best;
+        commit(j);
+        ++moved;
+      }
+    }
+    moves += moved;
+    if (moved == 0) break;
+  }
+  return moves;
+}
+
 struct FeatureLoop {
   std::int32_t component = -1;
   std::int32_t segment = -1;
   std::vector<Vec2> uv;   // counter-clockwise, first point not repeated
   std::vector<Vec3> xyz;  // the same section points in 3D (on the input surface)
   std::vector<Vec2> poly; // the (r, z) polyline it was sliced from
+  UMap umap;              // that polyline's U per node index
   Vec2 centroid;          // area centroid in (U, V)
   Vec3 centroid3;         // perimeter centroid in 3D (independent of collinear points)
   double area = 0, radius = 0, perimeter3 = 0;
@@ -230,15 +310,16 @@ double t_of_rz(const std::vector<Vec2>& layer, const Vec2& q) {
 
 // The (U, V) and 3D coordinates of a closed section curve of `poly`.
 template <class Revolve>
-FeatureLoop make_loop(const SectionCurve& c, const std::vector<Vec2>& poly, const SectionPlane& plane,
+FeatureLoop make_loop(const SectionCurve& c, const std::vector<Vec2>& poly, const UMap& umap, const SectionPlane& plane,
                       std::int32_t component, std::int32_t segment, const Revolve& revolve) {
   FeatureLoop l;
   l.component = component;
   l.segment = segment;
   l.poly = poly;
+  l.umap = umap;
   for (const Vec2& p : c.points) {
     const double t = t_of_s(poly, p.x);
-    const Vec2 q{plane.u_of_t(t), plane.v_of_theta(p.y)};
+    const Vec2 q{umap.u_of_t(t), plane.v_of_theta(p.y)};
     if (!l.uv.empty() && norm(q - l.uv.back()) == 0) continue;
     l.uv.push_back(q);
     l.xyz.push_back(revolve(point_at(poly, t), p.y));
@@ -456,6 +537,46 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   }
   const double U0 = plane.U[0], UC = plane.U[C];
   const double V0 = plane.v_of_theta(theta_b), V1 = plane.v_of_theta(theta_e);
+  // Each layer's U per node index: its own conformal arc length (the reference's formula),
+  // fitted piecewise linearly onto the reference's U at the anchor nodes (the ends and the
+  // sub-strip lines, which every layer shares exactly). So a cross-section node lands on every
+  // layer at the same conformal fraction between anchors, not on the same node index: layers
+  // whose nodes are spaced unlike the reference's (a radial column's cap rows, pieced at the
+  // port's footprint vertices) no longer squeeze the cross-section. Within the floor tolerance
+  // of the reference's table: that table itself (such layers map bitwise as before).
+  std::vector<int> anchors{0};
+  for (int i : input.substrip_nodes)
+    if (i > anchors.back() && i < C) anchors.push_back(i);
+  anchors.push_back(C);
+  std::vector<char> is_anchor(C + 1, 0);
+  for (int a : anchors) is_anchor[a] = 1;
+  const UMap ref_map{plane.U};
+  auto umap_of = [&](const std::vector<Vec2>& poly) -> UMap {
+    if (static_cast<int>(poly.size()) != C + 1) return ref_map;
+    std::vector<double> raw(C + 1, 0.0);
+    for (int i = 0; i < C; ++i) {
+      const double len = norm(poly[i + 1] - poly[i]), ra = poly[i].x, rb = poly[i + 1].x;
+      const double w = std::abs(rb - ra) > 1e-12 * std::max(ra, rb) ? std::log(rb / ra) / (rb - ra) : 1.0 / ra;
+      raw[i + 1] = raw[i] + plane.rref * len * w;
+      if (!(raw[i + 1] > raw[i])) return ref_map;
+    }
+    UMap m{plane.U};
+    double dev = 0;
+    for (std::size_t a = 0; a + 1 < anchors.size(); ++a) {
+      const int lo = anchors[a], hi = anchors[a + 1];
+      for (int i = lo + 1; i < hi; ++i) {
+        m.U[i] = plane.U[lo] + (raw[i] - raw[lo]) / (raw[hi] - raw[lo]) * (plane.U[hi] - plane.U[lo]);
+        dev = std::max(dev, std::abs(m.U[i] - plane.U[i]));
+      }
+    }
+    return dev <= tol.floor_abs() ? ref_map : m;
+  };
+  std::vector<UMap> layer_map;
+  std::vector<char> remapped(L + 1, 0);
+  for (int k = 0; k <= L; ++k) {
+    layer_map.push_back(umap_of(input.layers[k]));
+    remapped[k] = layer_map[k].U != plane.U;
+  }
 
   // ---- feature loops: every segment's component sliced at the segment's middle layer ----
   std::vector<FeatureLoop> loops;
@@ -472,6 +593,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     const ColumnSegment& seg = column.segments[g];
     const Component& comp = assembly.components[seg.component];
     const auto mid = interpolate_layer(input.layers, 0.5 * (kb + ke));
+    const UMap mid_map = umap_of(mid);
     const auto curves = slice_by_revolved_polyline(comp.mesh, axis, mid, theta_b, theta_e);
     // Side by side: the sub-strip lines' s on this layer, and s = 0, 1 (open pieces hugging
     // them are those surfaces; the pieces between two lines are walls).
@@ -503,7 +625,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
           Wall wall;
           wall.component = seg.component;
           for (const Vec2& p : pieces[w]) {
-            const Vec2 q{plane.u_of_t(t_of_s(mid, p.x)), plane.v_of_theta(p.y)};
+            const Vec2 q{mid_map.u_of_t(t_of_s(mid, p.x)), plane.v_of_theta(p.y)};
             if (wall.uv.empty() || norm(q - wall.uv.back()) > tol.floor_abs()) wall.uv.push_back(q);
             else if (&p == &pieces[w].back()) wall.uv.back() = q;  // keep the end exact
           }
@@ -534,7 +656,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         throw GeometryError(name + ": component '" + comp.name + "' in segment " + std::to_string(g) +
                             ": a feature of the section leaves the master sector or crosses a linking side (near s = " +
                             std::to_string(c.points.front().x) + ", θ = " + std::to_string(c.points.front().y) + ")");
-      FeatureLoop l = make_loop(c, mid, plane, seg.component, g, revolve);
+      FeatureLoop l = make_loop(c, mid, mid_map, plane, seg.component, g, revolve);
       if (l.uv.size() < 3 || !(l.area > 0)) continue;
       bool dup = false;
       for (const FeatureLoop& o : loops)
@@ -840,12 +962,12 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     throw InternalError(name + ": the quad mesher changed a prescribed boundary count");
 
   // A 3D point on (or next to) the revolution of `poly` -> (U, V).
-  auto uv_of_point = [&](const Vec3& p, const std::vector<Vec2>& poly) {
+  auto uv_of_point = [&](const Vec3& p, const std::vector<Vec2>& poly, const UMap& umap) {
     const Vec3 d = p - axis.point;
     const double x = dot(d, ex), y = dot(d, ey);
     const double t = t_of_rz(poly, {std::hypot(x, y), dot(d, axis.direction)});
     const double th = theta_b + std::fmod(std::fmod(std::atan2(y, x) - theta_b, kTwoPi) + kTwoPi, kTwoPi);
-    return Vec2{plane.u_of_t(t), plane.v_of_theta(th)};
+    return Vec2{umap.u_of_t(t), plane.v_of_theta(th)};
   };
 
   // Loop nodes are placed by the mesher along the (U, V) image of the section; put them on
@@ -876,7 +998,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         acc += len3;
       }
       const Vec3 p3 = fl.xyz[seg] + (fl.xyz[(seg + 1) % fl.xyz.size()] - fl.xyz[seg]) * frac;
-      base[ids[i]] = uv_of_point(p3, fl.poly);
+      base[ids[i]] = uv_of_point(p3, fl.poly, fl.umap);
       if (i == 0) {
         acc0 = arc;
         loop_start3[l] = p3;
@@ -892,6 +1014,20 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     if (!quad_valid(base, tm.quads[q]))
       throw GeometryError(name + ": putting the feature loops' nodes on the input surface inverts cross-section quad " +
                           std::to_string(q));
+
+  // Edge neighbours and incident quads of every cross-section node (in index order).
+  std::vector<std::vector<std::uint32_t>> nbrs(N), node_quads(N);
+  for (std::size_t q = 0; q < tm.quads.size(); ++q)
+    for (int c = 0; c < 4; ++c) {
+      const std::uint32_t a = tm.quads[q][c], b = tm.quads[q][(c + 1) % 4];
+      nbrs[a].push_back(b);
+      nbrs[b].push_back(a);
+      node_quads[a].push_back(static_cast<std::uint32_t>(q));
+    }
+  for (auto& v : nbrs) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
 
   // ---- template nodes: (t, θ) and what is exact about them ---------------------------------
   std::vector<double> t_tm(N), th_tm(N);
@@ -949,6 +1085,8 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   // Layer k's positions in the plane (only layers where some loop moves get their own).
   std::vector<std::vector<double>> t_layer(L + 1), th_layer(L + 1);
   std::vector<char> layer_moved(L + 1, 0);
+  std::vector<std::vector<char>> layer_matched(L + 1), still(L + 1);  // per moved layer: loops it has; nodes it keeps
+  std::vector<std::vector<Vec2>> uv_layer(L + 1);                      // per moved layer: (U, V) of every node
   // Which side of layer k holds layer k + 1 (for the on-surface convention of the slices).
   auto up_is_left = [&](int k) {
     const int c = std::min(C / 2, C - 1);
@@ -970,7 +1108,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     for (const SectionCurve& c :
          slice_by_revolved_polyline(assembly.components[component].mesh, axis, poly, theta_b, theta_e, so)) {
       if (!c.closed) continue;
-      FeatureLoop l = make_loop(c, poly, plane, component, -1, revolve);
+      FeatureLoop l = make_loop(c, poly, umap_of(poly), plane, component, -1, revolve);
       if (l.uv.size() >= 3 && l.area > 0) out.push_back(std::move(l));
     }
     return slices.emplace(key, std::move(out)).first->second;
@@ -1081,7 +1219,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       const double a0 = project_on_polygon3(match->xyz, loop_start3[l] + (match->centroid3 - tl.centroid3));
       for (std::size_t i = 0; i + 1 < ids.size(); ++i) {
         const Vec3 target = point_at_arc3(match->xyz, match->perimeter3, a0 + loop_lambda[l][i] * match->perimeter3);
-        const Vec2 d = uv_of_point(target, match->poly) - base[ids[i]];
+        const Vec2 d = uv_of_point(target, match->poly, match->umap) - base[ids[i]];
         if (norm(d) > move_tol) any = true;
         disp[ids[i]] = d;
       }
@@ -1091,53 +1229,213 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     const std::vector<int>& unknown = bl.unknown;
     std::vector<Vec2> x(N);
     if (bl.n_unknown > 0) {
+      // Each matched loop's displacement = its least-squares similarity (scale, rotation,
+      // translation about the template loop, in the (U, V) plane) + a residual. The similarity
+      // is carried into the interior with the loop's harmonic weight (1 on the loop, 0 on the
+      // fixed nodes and the other matched loops), the residuals by the harmonic blend. A loop
+      // that grows (a chamfer: radius 4 -> 6 in two bands) then takes the quads next to it
+      // along, scaled, instead of squeezing its first ring against the unmoved interior; a
+      // translated loop gives the plain harmonic blend of its displacement.
       const int n_unknown = bl.n_unknown;
+      std::vector<Vec2> res = disp;  // residual on the known nodes
+      struct Sim { double ar, ai, br, bi; };
+      std::vector<Sim> sims(loops.size(), Sim{1, 0, 0, 0});
+      auto apply = [](const Sim& m, const Vec2& z) {  // a z + b - z
+        return Vec2{m.ar * z.x - m.ai * z.y + m.br - z.x, m.ai * z.x + m.ar * z.y + m.bi - z.y};
+      };
+      std::vector<std::size_t> sim_loops;
+      for (std::size_t l = 0; l < loops.size(); ++l) {
+        if (!matched[l]) continue;
+        const auto& ids = qm.curve_nodes[loop_curve[l]];
+        const std::size_t m = ids.size() - 1;
+        if (m < 3) continue;
+        Vec2 zc{0, 0}, wc{0, 0};
+        for (std::size_t i = 0; i < m; ++i) {
+          zc = zc + base[ids[i]];
+          wc = wc + base[ids[i]] + disp[ids[i]];
+        }
+        zc = zc * (1.0 / m);
+        wc = wc * (1.0 / m);
+        double sr = 0, si = 0, zz = 0;  // Σ conj(z - zc) (w - wc), Σ |z - zc|²
+        for (std::size_t i = 0; i < m; ++i) {
+          const Vec2 z = base[ids[i]] - zc, w = base[ids[i]] + disp[ids[i]] - wc;
+          sr += z.x * w.x + z.y * w.y;
+          si += z.x * w.y - z.y * w.x;
+          zz += z.x * z.x + z.y * z.y;
+        }
+        if (!(zz > 0)) continue;
+        Sim sm{sr / zz, si / zz, 0, 0};
+        sm.br = wc.x - (sm.ar * zc.x - sm.ai * zc.y);
+        sm.bi = wc.y - (sm.ai * zc.x + sm.ar * zc.y);
+        sims[l] = sm;
+        sim_loops.push_back(l);
+        for (std::size_t i = 0; i < m; ++i) res[ids[i]] = disp[ids[i]] - apply(sm, base[ids[i]]);
+      }
       Eigen::VectorXd bu = Eigen::VectorXd::Zero(n_unknown), bv = Eigen::VectorXd::Zero(n_unknown);
       for (std::size_t e = 0; e < edges.size(); ++e) {
         const auto [a, b] = edges[e];
         const double w = edge_w[e];
         if (unknown[a] >= 0 && unknown[b] < 0) {
-          bu[unknown[a]] += w * disp[b].x;
-          bv[unknown[a]] += w * disp[b].y;
+          bu[unknown[a]] += w * res[b].x;
+          bv[unknown[a]] += w * res[b].y;
         }
         if (unknown[b] >= 0 && unknown[a] < 0) {
-          bu[unknown[b]] += w * disp[a].x;
-          bv[unknown[b]] += w * disp[a].y;
+          bu[unknown[b]] += w * res[a].x;
+          bv[unknown[b]] += w * res[a].y;
         }
       }
       const Eigen::VectorXd du = bl.solver->solve(bu), dv = bl.solver->solve(bv);
       for (std::size_t j = 0; j < N; ++j)
         if (unknown[j] >= 0) disp[j] = {du[unknown[j]], dv[unknown[j]]};
+      for (std::size_t l : sim_loops) {
+        Eigen::VectorXd bw = Eigen::VectorXd::Zero(n_unknown);
+        for (std::size_t e = 0; e < edges.size(); ++e) {
+          const auto [a, b] = edges[e];
+          if (unknown[a] >= 0 && unknown[b] < 0 && node_loop[b] == static_cast<int>(l)) bw[unknown[a]] += edge_w[e];
+          if (unknown[b] >= 0 && unknown[a] < 0 && node_loop[a] == static_cast<int>(l)) bw[unknown[b]] += edge_w[e];
+        }
+        const Eigen::VectorXd wl = bl.solver->solve(bw);
+        for (std::size_t j = 0; j < N; ++j)
+          if (unknown[j] >= 0) disp[j] = disp[j] + apply(sims[l], base[j]) * wl[unknown[j]];
+      }
     }
     for (std::size_t j = 0; j < N; ++j) x[j] = base[j] + disp[j];
-    for (std::size_t q = 0; q < tm.quads.size(); ++q)
-      if (!quad_valid(x, tm.quads[q]))
-        throw GeometryError(name + ": layer " + std::to_string(k) + ": moving the feature loops onto the layer's section inverts cross-section quad " +
-                            std::to_string(q) + " (the section changes too much between layers for one-to-one sweeping)");
     layer_moved[k] = 1;
+    layer_matched[k] = matched;
+    still[k].assign(N, 0);
+    for (std::size_t j = 0; j < N; ++j) still[k][j] = on_boundary[j] || norm(disp[j]) <= move_tol;
+    uv_layer[k] = std::move(x);
+  }
+
+  // Layer k's t of a node that does not move on it: the template's, through the layer's own map
+  // when remapped (anchors and the template's exact layer nodes stay exact otherwise).
+  auto t_still = [&](int k, std::size_t j) {
+    if (!remapped[k] || (int_t[j] >= 0 && is_anchor[int_t[j]])) return t_tm[j];
+    return layer_map[k].t_of_u(base[j].x);
+  };
+  std::vector<char> own(L + 1, 0);
+  for (int k = 0; k <= L; ++k) {
+    own[k] = layer_moved[k] || remapped[k];
+    if (!own[k]) continue;
     t_layer[k].resize(N);
     th_layer[k].resize(N);
     for (std::size_t j = 0; j < N; ++j) {
-      if (on_boundary[j] || norm(disp[j]) <= move_tol) {
-        t_layer[k][j] = t_tm[j];
+      if (!layer_moved[k] || still[k][j]) {
+        t_layer[k][j] = t_still(k, j);
         th_layer[k][j] = th_tm[j];
       } else {
-        t_layer[k][j] = plane.t_of_u(x[j].x);
-        th_layer[k][j] = plane.theta_of_v(x[j].y);
+        t_layer[k][j] = layer_map[k].t_of_u(uv_layer[k][j].x);
+        th_layer[k][j] = plane.theta_of_v(uv_layer[k][j].y);
       }
     }
   }
 
   // ---- master sector nodes in 3D (sector s rotates by s·2π/n) -----------------------------
   auto node_position = [&](int k, std::size_t j, int s) {
-    const bool moved = layer_moved[k];
-    const double t = moved ? t_layer[k][j] : t_tm[j];
-    const Vec2 rz = int_t[j] >= 0 ? input.layers[k][int_t[j]] : point_at(input.layers[k], t);
+    const double t = own[k] ? t_layer[k][j] : t_tm[j];
+    const bool exact = int_t[j] >= 0 && (!remapped[k] || is_anchor[int_t[j]]);
+    const Vec2 rz = exact ? input.layers[k][int_t[j]] : point_at(input.layers[k], t);
     double th;
     if (list_idx[j] >= 0) th = theta_list(j0 + list_idx[j] + static_cast<long long>(s) * K);
-    else th = (moved ? th_layer[k][j] : th_tm[j]) + (s == 0 ? 0.0 : kTwoPi * s / n);
+    else th = (own[k] ? th_layer[k][j] : th_tm[j]) + (s == 0 ? 0.0 : kTwoPi * s / n);
     return revolve(rz, th);
   };
+
+  // ---- sweep improvement: on the layers whose loops moved, the blend's worst hexes (scaled
+  // Jacobian below kSweepTarget in the bands beside the layer) lend their free nodes (not on the
+  // sector's boundary, a sub-strip line, a wall or a loop the layer has) to the node-wise search,
+  // each node staying on its layer's surface and scored by the hexes around it in 3D; candidates
+  // also pull towards the node's mean position on the layers above and below (a straighter sweep).
+  // Layers are visited in order, up to three rounds. A chamfer's loop growing by one band
+  // thickness per band squeezes the first ring of quads round it: this spreads that.
+  {
+    constexpr double kSweepTarget = 0.5;
+    std::vector<std::vector<Vec3>> P(L + 1, std::vector<Vec3>(N));
+    for (int k = 0; k <= L; ++k)
+      for (std::size_t j = 0; j < N; ++j) P[k][j] = node_position(k, j, 0);
+    std::size_t negative = 0, total = 0;
+    auto hex_at = [&](std::uint32_t q, int b, bool flip) {
+      std::array<Vec3, 8> c;
+      const Quad& Q = tm.quads[q];
+      const int lo = flip ? b + 1 : b, hi = flip ? b : b + 1;
+      for (int i = 0; i < 4; ++i) {
+        c[i] = P[lo][Q[i]];
+        c[4 + i] = P[hi][Q[i]];
+      }
+      return c;
+    };
+    bool any_moved = false;
+    for (int k = 0; k <= L; ++k) any_moved = any_moved || layer_moved[k];
+    if (any_moved)
+      for (int b = 0; b < L; ++b)
+        for (std::uint32_t q = 0; q < tm.quads.size(); ++q, ++total)
+          if (hex_volume(hex_at(q, b, false)) < 0) ++negative;
+    const bool flip0 = 2 * negative > total;
+    auto uv_of = [&](int k) -> const std::vector<Vec2>& { return layer_moved[k] ? uv_layer[k] : base; };
+    for (int round = 0; any_moved && round < 3; ++round) {
+      std::size_t moves = 0;
+      for (int k = 0; k <= L; ++k) {
+        if (!layer_moved[k]) continue;
+        std::vector<char> fixed(N, 0), pick(N, 0);
+        for (std::size_t j = 0; j < N; ++j)
+          fixed[j] = on_boundary[j] || (node_loop[j] >= 0 && layer_matched[k][node_loop[j]]);
+        for (int b : {k - 1, k}) {
+          if (b < 0 || b >= L) continue;
+          for (std::uint32_t q = 0; q < tm.quads.size(); ++q)
+            if (scaled_jacobian(hex_at(q, b, flip0)) < kSweepTarget)
+              for (int c = 0; c < 4; ++c) {
+                const auto v = tm.quads[q][c];
+                pick[v] = 1;
+                for (auto o : nbrs[v]) pick[o] = 1;
+              }
+        }
+        std::vector<std::uint32_t> active;
+        for (std::size_t j = 0; j < N; ++j)
+          if (pick[j] && !fixed[j]) active.push_back(static_cast<std::uint32_t>(j));
+        if (active.empty()) continue;
+        std::vector<Vec2> pull(N);
+        for (auto j : active) {
+          Vec2 sum{0, 0};
+          int cnt = 0;
+          for (int m : {k - 1, k + 1})
+            if (m >= 0 && m <= L) {
+              sum = sum + uv_of(m)[j];
+              ++cnt;
+            }
+          pull[j] = sum * (1.0 / cnt);
+        }
+        auto pos3 = [&](const Vec2& uv) {
+          return revolve(point_at(input.layers[k], layer_map[k].t_of_u(uv.x)), plane.theta_of_v(uv.y));
+        };
+        auto quality_at = [&](std::uint32_t j, const Vec2& p) {
+          const Vec3 keep = P[k][j];
+          P[k][j] = pos3(p);
+          double m = 1;
+          for (auto q : node_quads[j])
+            for (int b : {k - 1, k})
+              if (b >= 0 && b < L) m = std::min(m, scaled_jacobian(hex_at(q, b, flip0)));
+          P[k][j] = keep;
+          return m;
+        };
+        std::vector<Vec2>& x = uv_layer[k];
+        auto commit = [&](std::uint32_t j) {
+          still[k][j] = 0;
+          t_layer[k][j] = layer_map[k].t_of_u(x[j].x);
+          th_layer[k][j] = plane.theta_of_v(x[j].y);
+          P[k][j] = node_position(k, j, 0);
+        };
+        moves += improve_nodes(x, active, nbrs, &pull, quality_at, commit, 4);
+      }
+      if (moves == 0) break;
+    }
+  }
+  for (int k = 0; k <= L; ++k) {
+    if (!layer_moved[k]) continue;
+    for (std::size_t q = 0; q < tm.quads.size(); ++q)
+      if (!quad_valid(uv_layer[k], tm.quads[q]))
+        throw GeometryError(name + ": layer " + std::to_string(k) + ": moving the feature loops onto the layer's section inverts cross-section quad " +
+                            std::to_string(q) + " (the section changes too much between layers for one-to-one sweeping)");
+  }
 
   // ---- masks: per (quad, band) the hex is kept when its centroid is inside the segment's
   // component (or else another component of the column) -----------------------------------

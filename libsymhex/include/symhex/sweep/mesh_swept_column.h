@@ -69,10 +69,14 @@ struct ColumnMeshResult {
 ///   * Per layer k: each loop is re-sliced on layer k (seen from the loop's segment side; a
 ///     cap layer that only touches a faceted surface is nudged into its band by up to half a
 ///     band); its nodes go to the template's 3D arc-length fractions from a consistent start;
-///     interior nodes get the harmonic (uniform graph Laplacian) extension of the loop
-///     displacements, the outer boundary is fixed. Layers where nothing moves by more than
-///     the floor tolerance reuse the template exactly: straight axial walls keep (r, θ)
-///     bitwise.
+///     interior nodes get each loop's least-squares similarity times the loop's harmonic
+///     weight plus the harmonic (uniform graph Laplacian) extension of the residual, the outer
+///     boundary fixed; then the free nodes of hexes below scaled Jacobian 0.5 on such layers
+///     are moved node by node while that raises the minimum around them. Layers where nothing
+///     moves by more than the floor tolerance reuse the template exactly: straight axial walls
+///     keep (r, θ) bitwise. A template node lands on each layer at the same conformal arc-length
+///     fraction between the anchor nodes (ends, sub-strip lines) as on the middle layer, not at
+///     the same node index (layers spaced alike: bitwise the node index).
 ///   * Masks: a (quad, band) hex is kept when its centroid is strictly inside the band's
 ///     segment component, else the first other column component containing it; dropped
 ///     (masked_out) otherwise. Ids: component index in the assembly, the segment's cell of
