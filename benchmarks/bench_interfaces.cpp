@@ -11,7 +11,7 @@
 // Usage: bench_interfaces [--quick | --profile lugs_1e4|lugs_5e4|lugs_2e5|engine5 [nef]]   (--quick: the 1e4
 // case and engine5 only; --profile: the stage of one case in this process, for perf: the predicate path, or
 // with `nef` the default method, predicates + Nef; --dump CASE [nef]: every field of the result, %.17g, for
-// comparing two builds)
+// comparing two builds; `whole` after CASE: use_zone_symmetry = false, the whole turn)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
@@ -188,6 +188,17 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
     return std::make_pair(total, area);
   });
   row("stage_nef", stage, "find_interfaces, predicates + Nef on the master sector zone");
+  InterfaceOptions whole;
+  whole.use_zone_symmetry = false;
+  row("stage_nef_whole_turn", in_child([&] {
+        const auto s = std::chrono::steady_clock::now();
+        const InterfaceResult r = find_interfaces(a, cls, arr, whole);
+        double area = 0;
+        for (const auto& i : r.interfaces)
+          if (i.method != "meridian") area += i.area;
+        return std::make_pair(seconds(s), area);
+      }),
+      "find_interfaces, predicates + Nef, use_zone_symmetry = false (the pair test on the whole turn)");
   row("corefine", in_child([&] {
         Mesh ma, mb;
         double area = 0;
@@ -216,7 +227,11 @@ int main(int argc, char** argv) {
   if (argc > 2 && (std::string(argv[1]) == "--profile" || std::string(argv[1]) == "--dump")) {
     const bool dump = std::string(argv[1]) == "--dump";
     const std::string c = argv[2];
-    const bool nef = argc > 3 && std::string(argv[3]) == "nef";
+    bool nef = false, whole = false;
+    for (int k = 3; k < argc; ++k) {
+      nef = nef || std::string(argv[k]) == "nef";
+      whole = whole || std::string(argv[k]) == "whole";
+    }
     const auto comps = c == "engine5"    ? m::build_example("engine5.obj")
                        : c == "lugs_2e5" ? lug_contact(720, 92)
                        : c == "lugs_1e4" ? lug_contact(180, 18)
@@ -227,13 +242,19 @@ int main(int argc, char** argv) {
     const MeridianArrangement arr = build_meridian_arrangement(a, cls.axis, make_meridian_inputs(cls));
     InterfaceOptions po;
     po.method = nef ? InterfaceMethod::kNef : InterfaceMethod::kPredicates;
+    po.use_zone_symmetry = !whole;
     const double c0 = cpu_now();
-    const InterfaceResult r = find_interfaces(a, cls, arr, po);
+    InterfaceResult r = find_interfaces(a, cls, arr, po);
     double area = 0;
     for (const auto& i : r.interfaces)
       if (i.method != "meridian") area += i.area;
     const double cpu = cpu_now() - c0;
     if (dump) {
+      // The whole turn's pieces (a symmetry-restricted zone holds one window's), so dumps of
+      // both modes and of older builds compare; window orders on their own lines.
+      complete_contact_pieces(a, cls, r);
+      for (const auto& i : r.interfaces)
+        if (i.window_order > 0) std::printf("window %d %d order %d\n", i.components[0], i.components[1], i.window_order);
       std::printf("tolerance %.17g contact_triangles %lld\n", r.contact_tolerance_abs,
                   static_cast<long long>(r.contact_triangles));
       for (const auto& i : r.interfaces) {

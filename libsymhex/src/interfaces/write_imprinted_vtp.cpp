@@ -41,6 +41,12 @@ struct Cell {
 
 void write_imprinted_vtp(const std::string& path, const Assembly& assembly, const ClassifyResult& classification,
                          const InterfaceResult& result) {
+  if (!result.partial_zones.empty()) {  // pieces of one window only: the whole turn's first
+    InterfaceResult whole = result;
+    complete_contact_pieces(assembly, classification, whole);
+    write_imprinted_vtp(path, assembly, classification, whole);
+    return;
+  }
   std::map<std::pair<int, int>, std::vector<const ContactPiece*>> by_triangle;
   for (const ContactPiece& p : result.pieces) by_triangle[{p.component, p.triangle}].push_back(&p);
   const double min_area = 1e-14 * assembly.bbox().diagonal() * assembly.bbox().diagonal();

@@ -55,6 +55,13 @@ struct InterfaceOptions {
   /// Recompute the meridian's interfaces that involve a pseudo-axisymmetric face in 3D
   /// (their revolved area ignores holes and pads); fully axisymmetric ones are kept as they are.
   bool refine_pseudo_axisymmetric = true;
+  /// Zone symmetry: a zone (and a component pair's interpenetration test) whose faces are all
+  /// invariant under the rotation 2π/n (axisymmetric, or cyclic / pseudo-axisymmetric of an order
+  /// that is a multiple of n ≥ 2) runs the pair test only on the triangles of one angular window
+  /// of 2π/n plus a margin (and the rest of the master sector when θ0 needs it); areas are n ×
+  /// the window's. Exact for an n-periodic tessellation. Zones with a narrow patch or without an
+  /// angular gap fall back to the whole turn. false: the whole turn always (the reference).
+  bool use_zone_symmetry = true;
 };
 
 /// A polyline of an imprint (interface boundary) in the master sector, model units.
@@ -98,6 +105,9 @@ struct Interface3D {
   std::vector<ImprintCurve> imprints;   ///< the boundary in the master sector (both sides share it)
   double nef_seconds = 0, predicate_seconds = 0;
   std::int64_t nef_facets = 0;          ///< facets of the two clipped solids given to Nef
+  /// n when the predicate path ran on one angular window of 2π/n (zone symmetry), 0 when on the
+  /// whole turn.
+  std::int32_t window_order = 0;
 };
 
 /// A convex piece of one triangle of one side lying in an interface (full turn), for output.
@@ -119,6 +129,14 @@ struct InterfaceResult {
   /// What the stage changed in the meridian's findings, one line each (e.g. a
   /// pseudo-axisymmetric contact whose faces do not touch in 3D, dropped).
   std::vector<std::string> notes;
+  /// Interfaces whose `pieces` hold one angular window only (zone symmetry, window_order ≥ 2):
+  /// complete_contact_pieces replaces them by the whole turn's; write_imprinted_vtp does it itself.
+  struct PartialZone {
+    std::int32_t interface = -1;                   ///< index into interfaces
+    double r0 = 0, r1 = 0, z0 = 0, z1 = 0;         ///< the zone's (r, z) box
+  };
+  std::vector<PartialZone> partial_zones;
+  InterfaceOptions options;  ///< the options the result was computed with
 };
 
 /// Finds every interface of the assembly.
@@ -130,9 +148,15 @@ struct InterfaceResult {
 InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& classification,
                                 const MeridianArrangement& arrangement, const InterfaceOptions& options = {});
 
+/// Replaces the pieces of result.partial_zones by the whole turn's pieces (the same predicate
+/// test on the whole zone) and clears partial_zones; pieces are then those of use_zone_symmetry
+/// = false.
+void complete_contact_pieces(const Assembly& assembly, const ClassifyResult& classification, InterfaceResult& result);
+
 /// Writes every component's surface as VTK XML PolyData with the triangles in contact split
 /// along the imprints, and per-polygon cell arrays `component`, `triangle` (input index),
 /// `interface` (index into result.interfaces, −1 none), `face` (classified face id).
+/// Interfaces in result.partial_zones get their whole turn's pieces first (complete_contact_pieces).
 /// @throws InputError when the file cannot be written.
 void write_imprinted_vtp(const std::string& path, const Assembly& assembly, const ClassifyResult& classification,
                          const InterfaceResult& result);
