@@ -11,7 +11,7 @@
 // Usage: bench_interfaces [--quick | --profile lugs_1e4|lugs_5e4|lugs_2e5|engine5 [nef]]   (--quick: the 1e4
 // case and engine5 only; --profile: the stage of one case in this process, for perf: the predicate path, or
 // with `nef` the default method, predicates + Nef; --dump CASE [nef]: every field of the result, %.17g, for
-// comparing two builds; `whole` after CASE: use_zone_symmetry = false, the whole turn)
+// comparing two builds; `whole` after CASE: use_zone_symmetry and merge_coplanar_facets false, session 5's algorithm)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
@@ -199,6 +199,16 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
         return std::make_pair(seconds(s), area);
       }),
       "find_interfaces, predicates + Nef, use_zone_symmetry = false (the pair test on the whole turn)");
+  whole.merge_coplanar_facets = false;
+  row("stage_nef_session5", in_child([&] {
+        const auto s = std::chrono::steady_clock::now();
+        const InterfaceResult r = find_interfaces(a, cls, arr, whole);
+        double area = 0;
+        for (const auto& i : r.interfaces)
+          if (i.method != "meridian") area += i.area;
+        return std::make_pair(seconds(s), area);
+      }),
+      "find_interfaces, predicates + Nef, zone symmetry and coplanar merge off (session 5's algorithm)");
   row("corefine", in_child([&] {
         Mesh ma, mb;
         double area = 0;
@@ -243,6 +253,7 @@ int main(int argc, char** argv) {
     InterfaceOptions po;
     po.method = nef ? InterfaceMethod::kNef : InterfaceMethod::kPredicates;
     po.use_zone_symmetry = !whole;
+    po.merge_coplanar_facets = !whole;
     const double c0 = cpu_now();
     InterfaceResult r = find_interfaces(a, cls, arr, po);
     double area = 0;

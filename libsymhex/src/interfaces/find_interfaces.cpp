@@ -788,6 +788,7 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
       nz.e_x = frame.e_x();
       nz.e_y = frame.e_y();
       nz.e_z = frame.e_z();
+      nz.merge_coplanar = options.merge_coplanar_facets;
       nz.theta0 = in.theta0_rad;
       nz.alpha = sector_order > 1 ? period : 2 * M_PI;
       const double margin = 2 * tol;

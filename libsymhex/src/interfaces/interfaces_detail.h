@@ -110,6 +110,8 @@ struct NefZone {
   double theta0 = 0, alpha = 0;    ///< the sector [θ0, θ0 + α]; α ≥ 2π: no angular clip
   double r0 = 0, r1 = 0, z0 = 0, z1 = 0;  ///< the zone's (r, z) box
   std::vector<std::int32_t> candidates_a, candidates_b;  ///< triangles to map faces back to
+  /// Merge exactly coplanar adjacent faces of the clipped solids into polygons before Nef.
+  bool merge_coplanar = true;
 };
 struct NefContact {
   bool ok = false;
@@ -120,7 +122,8 @@ struct NefContact {
   std::vector<std::vector<Vec3>> polylines;
   std::vector<bool> closed;
   std::vector<std::int32_t> triangles_a, triangles_b;  ///< candidates lying on a 2D facet
-  std::int64_t input_facets = 0;
+  std::int64_t input_facets = 0;    ///< facets given to Nef (after the coplanar merge)
+  std::int64_t clipped_facets = 0;  ///< facets of the two clipped solids (before it)
   double seconds = 0;
 };
 NefContact compute_nef_contact(const NefZone& zone);

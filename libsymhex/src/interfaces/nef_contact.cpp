@@ -107,6 +107,124 @@ struct UnionFind {
   void unite(int a, int b) { p[find(a)] = find(b); }
 };
 
+// Exactly coplanar faces of the clipped solids, merged before Nef (Nef's cost goes with its
+// input facets and vertices; a cylinder's facet strip over many z layers is one plane in
+// every CAD tessellation). Faces across an edge are one patch when the far vertex of one lies
+// on the other's plane (exact orientation) on the other side of the edge (exact
+// coplanar_orientation: the same orientation, not folded). A patch whose boundary is one
+// simple loop becomes one polygon (a planar patch with one boundary loop is a disc); others
+// keep their triangles. Then a vertex between exactly two faces of ≥ 4 vertices, collinear
+// with its two neighbours in both, is dropped from both (the strip's layer vertices). Faces are
+// visited in index order: the result depends on the input's indices only.
+using Vertex = EMesh::Vertex_index;
+
+std::size_t merge_coplanar_faces(const EMesh& in, EMesh& out) {
+  const std::size_t nf = in.number_of_faces();
+  UnionFind uf(static_cast<int>(nf));
+  for (const auto e : in.edges()) {
+    const auto h = in.halfedge(e), o = in.opposite(h);
+    if (in.is_border(h) || in.is_border(o)) continue;
+    const EK::Point_3& p = in.point(in.source(h));
+    const EK::Point_3& q = in.point(in.target(h));
+    const EK::Point_3& r = in.point(in.target(in.next(h)));
+    const EK::Point_3& t = in.point(in.target(in.next(o)));
+    if (CGAL::orientation(p, q, r, t) != CGAL::COPLANAR) continue;
+    if (CGAL::coplanar_orientation(p, q, r, t) != CGAL::NEGATIVE) continue;
+    uf.unite(static_cast<int>(in.face(h)), static_cast<int>(in.face(o)));
+  }
+  // Patches in the order of their first face; each patch's boundary halfedges.
+  std::vector<int> patch_of(nf, -1);
+  std::vector<std::vector<EMesh::Face_index>> patch_faces;
+  std::vector<int> root_patch(nf, -1);
+  for (const auto f : in.faces()) {
+    const int r = uf.find(static_cast<int>(f));
+    if (root_patch[r] < 0) {
+      root_patch[r] = static_cast<int>(patch_faces.size());
+      patch_faces.emplace_back();
+    }
+    patch_of[static_cast<std::size_t>(f)] = root_patch[r];
+    patch_faces[root_patch[r]].push_back(f);
+  }
+  std::vector<std::vector<Vertex>> polygons;
+  for (std::size_t k = 0; k < patch_faces.size(); ++k) {
+    const auto& fs = patch_faces[k];
+    if (fs.size() == 1) {
+      std::vector<Vertex> poly;
+      for (const auto v : CGAL::vertices_around_face(in.halfedge(fs[0]), in)) poly.push_back(v);
+      polygons.push_back(std::move(poly));
+      continue;
+    }
+    // Boundary halfedges of the patch: the next one from each vertex (one loop, or the triangles).
+    std::unordered_map<std::size_t, EMesh::Halfedge_index> from;  // lookups only
+    std::size_t boundary = 0;
+    bool simple = true;
+    EMesh::Halfedge_index first;
+    for (const auto f : fs)
+      for (const auto h : CGAL::halfedges_around_face(in.halfedge(f), in)) {
+        const auto o = in.opposite(h);
+        if (!in.is_border(o) && patch_of[static_cast<std::size_t>(in.face(o))] == static_cast<int>(k)) continue;
+        if (!from.emplace(static_cast<std::size_t>(in.source(h)), h).second) simple = false;
+        if (boundary++ == 0) first = h;
+      }
+    std::vector<Vertex> loop;
+    if (simple && boundary >= 3) {
+      auto h = first;
+      do {
+        loop.push_back(in.source(h));
+        const auto it = from.find(static_cast<std::size_t>(in.target(h)));
+        if (it == from.end()) { simple = false; break; }
+        h = it->second;
+      } while (h != first && loop.size() <= boundary);
+      simple = simple && loop.size() == boundary;
+    }
+    if (simple && boundary >= 3) {
+      polygons.push_back(std::move(loop));
+    } else {
+      for (const auto f : fs) {
+        std::vector<Vertex> poly;
+        for (const auto v : CGAL::vertices_around_face(in.halfedge(f), in)) poly.push_back(v);
+        polygons.push_back(std::move(poly));
+      }
+    }
+  }
+  // Vertices between two collinear edges of exactly two polygons of ≥ 4 vertices.
+  const std::size_t nv = in.number_of_vertices();
+  std::vector<int> uses(nv, 0);
+  for (const auto& poly : polygons)
+    for (const Vertex v : poly) ++uses[static_cast<std::size_t>(v)];
+  std::vector<char> drop(nv, 0);
+  for (const auto& poly : polygons) {
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t v = static_cast<std::size_t>(poly[i]);
+      if (uses[v] != 2) continue;
+      const bool here = n >= 4 && CGAL::collinear(in.point(poly[(i + n - 1) % n]), in.point(poly[i]),
+                                                  in.point(poly[(i + 1) % n]));
+      // drop[v]: 0 unseen, 1 collinear in one polygon so far, 2 in both, 3 not droppable
+      if (!here) drop[v] = 3;
+      else if (drop[v] < 3) ++drop[v];
+    }
+  }
+  std::vector<Vertex> map(nv);
+  std::vector<char> used(nv, 0);
+  for (const auto& poly : polygons)
+    for (const Vertex v : poly)
+      if (drop[static_cast<std::size_t>(v)] != 2) used[static_cast<std::size_t>(v)] = 1;
+  for (const auto v : in.vertices())
+    if (used[static_cast<std::size_t>(v)]) map[static_cast<std::size_t>(v)] = out.add_vertex(in.point(v));
+  for (const auto& poly : polygons) {
+    std::vector<Vertex> face;
+    for (const Vertex v : poly)
+      if (drop[static_cast<std::size_t>(v)] != 2) face.push_back(map[static_cast<std::size_t>(v)]);
+    if (face.size() < 3 || out.add_face(face) == EMesh::null_face()) {
+      out.clear();
+      out = in;  // a patch the polygon mesh cannot take: Nef gets the triangles
+      return in.number_of_faces();
+    }
+  }
+  return out.number_of_faces();
+}
+
 }  // namespace
 
 NefContact compute_nef_contact(const NefZone& zone) {
@@ -114,13 +232,23 @@ NefContact compute_nef_contact(const NefZone& zone) {
   NefContact out;
   EMesh ma, mb;
   if (!clip_to_zone(*zone.a, zone, ma, out.problem) || !clip_to_zone(*zone.b, zone, mb, out.problem)) return out;
-  out.input_facets = static_cast<std::int64_t>(ma.number_of_faces() + mb.number_of_faces());
+  out.clipped_facets = static_cast<std::int64_t>(ma.number_of_faces() + mb.number_of_faces());
+  out.input_facets = out.clipped_facets;
   if (ma.number_of_faces() == 0 || mb.number_of_faces() == 0) {
     out.ok = true;
     return out;
   }
   try {
-    const Nef na(ma), nb(mb);
+    EMesh pa, pb;
+    if (zone.merge_coplanar) {
+      ma.collect_garbage();  // PMP::clip leaves removed elements: indices must be 0..n-1
+      mb.collect_garbage();
+      out.input_facets = static_cast<std::int64_t>(merge_coplanar_faces(ma, pa) + merge_coplanar_faces(mb, pb));
+    } else {
+      pa = std::move(ma);
+      pb = std::move(mb);
+    }
+    const Nef na(pa), nb(pb);
     const Nef both = na * nb;
     using HF = Nef::Halffacet_const_handle;
     using VH = Nef::Vertex_const_handle;

@@ -62,6 +62,10 @@ struct InterfaceOptions {
   /// the window's. Exact for an n-periodic tessellation. Zones with a narrow patch or without an
   /// angular gap fall back to the whole turn. false: the whole turn always (the reference).
   bool use_zone_symmetry = true;
+  /// Merge exactly coplanar adjacent faces of the clipped solids into polygons before Nef
+  /// (exact predicates; same Nef result, far fewer facets: a cylinder's facet strip over many
+  /// z layers is one polygon). false: Nef gets the clipped triangles (the reference).
+  bool merge_coplanar_facets = true;
 };
 
 /// A polyline of an imprint (interface boundary) in the master sector, model units.
