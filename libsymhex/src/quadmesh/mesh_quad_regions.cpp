@@ -178,7 +178,8 @@ QuadMeshInput make_polygon_input(const std::vector<Vec2>& outer, const std::vect
 
 namespace {
 
-QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOptions& options) {
+QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOptions& options,
+                                      bool relax_structured_minima = false) {
   if (!(in.size > 0) || !std::isfinite(in.size)) throw InputError("quadmesh: size must be a positive number");
   const int np = static_cast<int>(in.points.size());
   const int nc = static_cast<int>(in.curves.size());
@@ -394,17 +395,6 @@ QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOpt
       std::string lab = region_name(in, r) + (l == 0 ? " outer loop" : " hole " + std::to_string(l - 1)) +
                         ": even count (all-quad split)";
       prob.constraints.push_back(make_even_sum(cs, lab));
-      // The triangle split needs 3 coarse nodes per loop: raise free curves' minima.
-      int sum = 0;
-      std::vector<int> free_curves;
-      for (int c : cs) {
-        if (fixed[static_cast<std::size_t>(c)] > 0) sum += fixed[static_cast<std::size_t>(c)];
-        else { sum += prob.curves[static_cast<std::size_t>(c)].min; free_curves.push_back(c); }
-      }
-      for (std::size_t k = 0; sum < 6 && !free_curves.empty(); k = (k + 1) % free_curves.size()) {
-        prob.curves[static_cast<std::size_t>(free_curves[k])].min++;
-        ++sum;
-      }
     }
     auto tangent_in = [&](const CurveRef& ref) {  // direction arriving at the use's end
       const auto& p = poly[static_cast<std::size_t>(ref.curve)];
@@ -511,6 +501,25 @@ QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOpt
       plan.loop_equations.push_back(static_cast<int>(prob.constraints.size()));
       prob.constraints.push_back(make_loop_equation(plus_j, minus_j, false, where + ": loop equation j"));
       prob.constraints.back().weight = options.soft_weight;
+    }
+  }
+  // The triangle split needs 3 coarse nodes per loop: raise free curves' minima (region
+  // order, loop order). relax_structured_minima (a retry) leaves (sub)mapping candidates
+  // alone: a slot face of 1 x 1 intervals can be mapped, never split.
+  for (std::size_t r = 0; r < nr; ++r) {
+    if (plans[r].forced || (relax_structured_minima && plans[r].structured)) continue;
+    for (const auto& loop : in.regions[r].loops) {
+      int sum = 0;
+      std::vector<int> free_curves;
+      for (const CurveRef& ref : loop) {
+        const int c = ref.curve;
+        if (fixed[static_cast<std::size_t>(c)] > 0) sum += fixed[static_cast<std::size_t>(c)];
+        else { sum += prob.curves[static_cast<std::size_t>(c)].min; free_curves.push_back(c); }
+      }
+      for (std::size_t k = 0; sum < 6 && !free_curves.empty(); k = (k + 1) % free_curves.size()) {
+        prob.curves[static_cast<std::size_t>(free_curves[k])].min++;
+        ++sum;
+      }
     }
   }
   const IntervalSolution sol = solve_intervals(prob, options.intervals);
@@ -783,14 +792,137 @@ bool is_better(const QuadQuality& a, const QuadQuality& b) {
          (a.min_scaled_jacobian == b.min_scaled_jacobian && a.share_ge_0_5 > b.share_ge_0_5);
 }
 
-}  // namespace
+bool meets_bounds(const QuadQuality& q, const QuadMeshOptions& options) {
+  return q.min_scaled_jacobian >= options.accept_min_scaled_jacobian && q.share_ge_0_5 >= options.accept_share_ge_0_5;
+}
 
-QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions& options) {
+// The element-count rule: a mesh within the bounds beats one outside them; among meshes
+// within them the fewest quads win (then the better quality). Outside them: one above the
+// minimum bound beats one below it; above it the larger share >= 0.5 wins (the share of
+// the swept hexes is what is left to gain), below it the larger minimum.
+bool is_preferred(const QuadMeshResult& a, const QuadMeshResult& b, const QuadMeshOptions& options) {
+  const bool ma = meets_bounds(a.quality, options), mb = meets_bounds(b.quality, options);
+  if (ma != mb) return ma;
+  if (ma) {
+    if (a.mesh.quads.size() != b.mesh.quads.size()) return a.mesh.quads.size() < b.mesh.quads.size();
+    return is_better(a.quality, b.quality);
+  }
+  const bool ka = a.quality.min_scaled_jacobian >= options.accept_min_scaled_jacobian;
+  const bool kb = b.quality.min_scaled_jacobian >= options.accept_min_scaled_jacobian;
+  if (ka != kb) return ka;
+  if (ka && a.quality.share_ge_0_5 != b.quality.share_ge_0_5) return a.quality.share_ge_0_5 > b.quality.share_ge_0_5;
+  return is_better(a.quality, b.quality);
+}
+
+// A sharp corner inside a free curve's polyline (a slot's U-shaped wall traced as one
+// curve) is no junction: the corner classification cannot see it, so the region is never
+// (sub)mapped, and arc-length nodes may cut the corner off. Such curves are split at
+// their shape vertices turning more than options.shape_corner_rad: the first piece keeps
+// the curve's index, further pieces are appended, each loop use is replaced by its
+// pieces. Only kFree curves that no periodic pair or count link names are split (their
+// counts are the solver's own); `pieces[c]` lists curve c's pieces in start → end order.
+QuadMeshInput split_curves_at_corners(const QuadMeshInput& in, const QuadMeshOptions& options,
+                                      std::vector<std::vector<int>>& pieces) {
+  const int nc = static_cast<int>(in.curves.size()), np = static_cast<int>(in.points.size());
+  pieces.assign(static_cast<std::size_t>(nc), {});
+  for (int c = 0; c < nc; ++c) pieces[static_cast<std::size_t>(c)] = {c};
+  if (!(options.shape_corner_rad > 0)) return in;
+  for (const Region& rg : in.regions)
+    for (const auto& loop : rg.loops)
+      for (const CurveRef& ref : loop)
+        if (ref.curve < 0 || ref.curve >= nc) return in;  // malformed: validation reports it
+  std::vector<char> named(static_cast<std::size_t>(nc), 0);
+  for (const PeriodicPair& pp : in.periodic)
+    for (int c : {pp.source_curve, pp.target_curve})
+      if (c >= 0 && c < nc) named[static_cast<std::size_t>(c)] = 1;
+  for (const CurveCountLink& link : in.links)
+    for (int c : link.curves)
+      if (c >= 0 && c < nc) named[static_cast<std::size_t>(c)] = 1;
+  QuadMeshInput out = in;
+  bool any = false;
+  for (int c = 0; c < nc; ++c) {
+    const Curve cv = in.curves[static_cast<std::size_t>(c)];
+    if (named[static_cast<std::size_t>(c)] || cv.mode != CurveMode::kFree || cv.shape.empty()) continue;
+    if (cv.start < 0 || cv.start >= np || cv.end < 0 || cv.end >= np) continue;
+    std::vector<Vec2> p{in.points[static_cast<std::size_t>(cv.start)]};
+    p.insert(p.end(), cv.shape.begin(), cv.shape.end());
+    p.push_back(in.points[static_cast<std::size_t>(cv.end)]);
+    bool finite_all = true;
+    for (const Vec2& v : p) finite_all = finite_all && finite(v);
+    if (!finite_all) continue;
+    std::vector<std::size_t> cuts;  // indices into p of the corners
+    for (std::size_t k = 1; k + 1 < p.size(); ++k) {
+      const Vec2 u = p[k] - p[k - 1], v = p[k + 1] - p[k];
+      if (u == Vec2{0, 0} || v == Vec2{0, 0}) continue;
+      if (std::abs(std::atan2(cross(u, v), dot(u, v))) > options.shape_corner_rad) cuts.push_back(k);
+    }
+    if (cuts.empty()) continue;
+    any = true;
+    const std::string base = curve_name(in, c);
+    cuts.push_back(p.size() - 1);
+    std::size_t from = 0;
+    int from_point = cv.start;
+    for (std::size_t k = 0; k < cuts.size(); ++k) {
+      Curve piece = cv;
+      piece.start = from_point;
+      if (k + 1 < cuts.size()) {
+        piece.end = static_cast<int>(out.points.size());
+        out.points.push_back(p[cuts[k]]);
+      } else {
+        piece.end = cv.end;
+      }
+      piece.shape.assign(p.begin() + static_cast<std::ptrdiff_t>(from + 1), p.begin() + static_cast<std::ptrdiff_t>(cuts[k]));
+      piece.name = base + " piece " + std::to_string(k);
+      if (k == 0) {
+        out.curves[static_cast<std::size_t>(c)] = piece;
+      } else {
+        pieces[static_cast<std::size_t>(c)].push_back(static_cast<int>(out.curves.size()));
+        out.curves.push_back(piece);
+      }
+      from = cuts[k];
+      from_point = piece.end;
+    }
+  }
+  if (!any) return in;
+  for (Region& rg : out.regions)
+    for (auto& loop : rg.loops) {
+      std::vector<CurveRef> refs;
+      for (const CurveRef& ref : loop) {
+        const auto& pc = pieces[static_cast<std::size_t>(ref.curve)];
+        if (ref.reversed)
+          for (auto it = pc.rbegin(); it != pc.rend(); ++it) refs.push_back({*it, true});
+        else
+          for (int q : pc) refs.push_back({q, false});
+      }
+      loop = refs;
+    }
+  return out;
+}
+
+// The result over the input's own curves: pieces' nodes and counts joined.
+void join_curve_pieces(QuadMeshResult& res, const std::vector<std::vector<int>>& pieces) {
+  const std::size_t nc = pieces.size();
+  if (res.curve_nodes.size() == nc) return;
+  std::vector<std::vector<std::uint32_t>> nodes(nc);
+  std::vector<int> counts(nc, 0);
+  for (std::size_t c = 0; c < nc; ++c)
+    for (int q : pieces[c]) {
+      const auto& ids = res.curve_nodes[static_cast<std::size_t>(q)];
+      nodes[c].insert(nodes[c].end(), ids.begin() + (nodes[c].empty() ? 0 : 1), ids.end());
+      counts[c] += res.curve_counts[static_cast<std::size_t>(q)];
+    }
+  res.curve_nodes = std::move(nodes);
+  res.curve_counts = std::move(counts);
+}
+
+QuadMeshResult mesh_quad_regions_retried(const QuadMeshInput& in, const QuadMeshOptions& options) {
   QuadMeshResult best = mesh_quad_regions_once(in, options);
-  // Interval choice near short boundary edges: a coarse free region (few nodes per loop,
-  // prescribed spacing much coarser than its size) is sensitive to its free loops' counts
-  // and its lattice. Retry with the poor free regions' sizes (and their own free curves')
-  // scaled, in a fixed order; keep the best whole mesh (min SJ, then share >= 0.5).
+  // A mesh within the quality bounds is kept as it is: the size asked for. Otherwise the
+  // poor free regions (coarse prescribed boundaries around free hole loops are sensitive
+  // to the loops' counts and the lattice) are meshed again with their sizes (and their
+  // own free curves') scaled, in a fixed order, and is_preferred picks: the fewest quads
+  // among the meshes within the bounds, else the best quality.
+  if (meets_bounds(best.quality, options)) return best;
   const std::vector<std::size_t> poor = find_poor_free_regions(best);
   if (poor.empty() || best.mesh.quads.size() > options.max_retry_quads) return best;
   // Only the poor regions' interiors and their own loops change: a curve used by any
@@ -809,7 +941,7 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
         const double rs = in.regions[r].size;
         if (rs > 0) region_min_size[c] = region_min_size[c] > 0 ? std::min(region_min_size[c], rs) : rs;
       }
-  for (double factor : {0.8, 0.65, 1.25, 0.5}) {
+  for (double factor : options.retry_size_factors) {
     QuadMeshInput v = in;
     for (std::size_t c = 0; c < v.curves.size(); ++c) {
       Curve& cv = v.curves[c];
@@ -825,10 +957,41 @@ QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions&
     } catch (const Error&) {
       continue;
     }
-    if (is_better(r.quality, best.quality)) best = std::move(r);
-    if (find_poor_free_regions(best).empty()) break;
+    if (is_preferred(r, best, options)) best = std::move(r);
+  }
+  // The connectivity before more elements: the (sub)map loop equations made (nearly) hard
+  // and the free split's minimum counts dropped for (sub)mapping candidates, so a face the
+  // interval costs left free (a slot face whose sizes disagree with the prescribed counts)
+  // is tried structured.
+  if (options.retry_soft_weight_scale > 1) {
+    QuadMeshOptions stiff = options;
+    stiff.soft_weight *= options.retry_soft_weight_scale;
+    try {
+      QuadMeshResult r = mesh_quad_regions_once(in, stiff, true);
+      if (is_preferred(r, best, options)) best = std::move(r);
+    } catch (const Error&) {
+    }
   }
   return best;
+}
+
+}  // namespace
+
+QuadMeshResult mesh_quad_regions(const QuadMeshInput& in, const QuadMeshOptions& options) {
+  std::vector<std::vector<int>> pieces;
+  const QuadMeshInput split = split_curves_at_corners(in, options, pieces);
+  if (split.curves.size() == in.curves.size()) return mesh_quad_regions_retried(in, options);
+  // The corners as nodes can also make a free fallback worse (a sliver next to a nearly
+  // straight run of corner and polyline nodes): when the split input cannot be meshed,
+  // the input as given is meshed instead (its own errors, naming its own curves).
+  QuadMeshResult res;
+  try {
+    res = mesh_quad_regions_retried(split, options);
+  } catch (const Error&) {
+    return mesh_quad_regions_retried(in, options);
+  }
+  join_curve_pieces(res, pieces);
+  return res;
 }
 
 }  // namespace symhex

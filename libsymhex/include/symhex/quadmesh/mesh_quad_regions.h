@@ -42,10 +42,27 @@ struct QuadMeshOptions {
   /// them become triangle vertices of the split (a skipped reflex corner makes poor quads).
   double sharp_corner_rad = 0.6109;
   int smoothing_iterations = 30;   ///< free regions: passes of constrained smoothing
-  /// A result with a free region below scaled Jacobian 0.5 and at most this many quads is
-  /// meshed again with that region's size (and its free curves' own sizes) scaled by 0.8,
-  /// 0.65, 1.25, 0.5 in turn; the best whole mesh (min SJ, then share >= 0.5) is kept.
+  /// The quality bounds of a mesh (those of the swept hexes, which inherit their quad's
+  /// quality): min scaled Jacobian and share of quads with scaled Jacobian >= 0.5.
+  double accept_min_scaled_jacobian = 0.3;
+  double accept_share_ge_0_5 = 0.95;
+  /// A result outside the bounds, with a free region below scaled Jacobian 0.5 and at most
+  /// this many quads, is meshed again with the poor free regions' sizes (and their own free
+  /// curves' sizes) scaled by each of retry_size_factors in turn. Kept: the fewest quads
+  /// among the meshes within the bounds (then the better quality); when none is, the best
+  /// quality (min SJ, then share >= 0.5). A result within the bounds is kept unchanged.
   std::size_t max_retry_quads = 20000;
+  std::vector<double> retry_size_factors{0.8, 0.65, 1.25, 0.5};
+  /// One more retried mesh (same sizes) with soft_weight times this: the (sub)map loop
+  /// equations nearly hard, so a face the interval costs left free is tried structured.
+  /// <= 1: not tried.
+  double retry_soft_weight_scale = 25.0;
+  /// A kFree curve (named by no periodic pair or count link) whose polyline turns more
+  /// than this (radians) at a shape vertex is meshed as pieces split there, so the corner
+  /// is a node and a junction of the corner classification (a slot's U-shaped wall traced
+  /// as one curve: the region becomes submappable). 0 = never split. curve_nodes and
+  /// curve_counts are always per input curve.
+  double shape_corner_rad = 0.6109;
   double soft_weight = 4.0;        ///< cost of one interval of violated loop equation (a curve
                                    ///< doubling its target count costs 2)
   IntervalOptions intervals;
