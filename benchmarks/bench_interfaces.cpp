@@ -175,7 +175,7 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
           if (i.method != "meridian") area += i.area;
         return std::make_pair(seconds(s), area);
       }),
-      "find_interfaces, predicate path only (whole turn)");
+      "find_interfaces, predicate path only (zone symmetry on, the default options otherwise)");
   Measured nef_only;
   const Measured stage = in_child([&] {
     const auto s = std::chrono::steady_clock::now();
