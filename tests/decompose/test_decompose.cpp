@@ -246,15 +246,29 @@ TEST_CASE("rim slots and hub lugs are axial columns", "[decompose]") {
     CHECK(r.fine.columns[0].order == 8);
     CHECK(r.fine.columns[0].sweep == SweepKind::kAxial);
   }
-  // Known gap (session 3): the lugs' top and bottom faces are feature levels, and below and
-  // above them the column holds the hub beside void (no linking side at the lug tip): the
-  // column is residual until side-by-side segments exist.
+  // The lugs' top and bottom faces are feature levels; beside the lugs the column holds the
+  // hub beside void: two sub-strips split at the faceted rim's line r ~ 30. The lug's top
+  // corner lies 0.0008 off the line (within the contact tolerance): merged into the line's
+  // vertex, so no linking side has a piece across the sweep (it had a 90 degree kink).
   SECTION("lugs") {
     const auto f = models::make_hub_with_lugs(10, 180);
     const Run r = decompose(single(f.mesh));
     validate(r);
     REQUIRE(r.fine.columns.size() == 1);
-    CHECK(r.fine.columns[0].order == 10);
+    const Column& col = r.fine.columns[0];
+    CHECK(col.order == 10);
+    REQUIRE(col.substrip_lines.size() == 1);
+    CHECK(col.segments.size() == 4);
+    for (const auto& seg : col.segments)
+      for (int k : {1, 3}) {
+        INFO("segment of level " << seg.level << ", sub-strip " << seg.substrip << ", side " << k);
+        std::vector<Vec2> pts;
+        for (const auto& u : seg.sides[k]) {
+          const auto p = detail::edge_use_points(r.fine.graph, u);
+          pts.insert(pts.end(), pts.empty() ? p.begin() : p.begin() + 1, p.end());
+        }
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) CHECK(std::abs(pts[i + 1].y - pts[i].y) > std::abs(pts[i + 1].x - pts[i].x));
+      }
   }
 }
 
@@ -290,11 +304,46 @@ TEST_CASE("rim slots: the column meshes complete and clean", "[decompose][mesh]"
   SECTION("6 slots, 120 rim facets") { check_column_meshes_clean(models::make_rim_slots(6, 120, 8.0, 12.0)); }
 }
 
-// Known gap (session 5): the lugs' column is split into sub-strips, but the box lugs united
-// with the faceted hub leave vertices at r 29.995-29.998 beside the r = 30 line, so a segment
-// region's forced mapping degenerates in the profile mesh (mesh_emr throws).
-TEST_CASE("hub lugs: the column meshes complete and clean", "[decompose][mesh][!mayfail]") {
+// The lugs' column is split into sub-strips; the box lugs united with the faceted hub leave
+// the lug's top corner at r 29.9971 beside the line r = 29.9979: merged (decompose), so every
+// segment is four-sided with straight linking sides and the column meshes.
+TEST_CASE("hub lugs: the column meshes complete and clean", "[decompose][mesh]") {
   check_column_meshes_clean(models::make_hub_with_lugs(10, 180));
+}
+
+// Without the merge, the hub segment beside the lug (cell 2) has a 0.0008 piece across the
+// sweep in its linking side and its forced mapping degenerates in the one quad mesh of the
+// cell graph: that cell's column is left out and named, the rest is meshed (it used to throw
+// for the whole assembly); with require_complete it throws.
+TEST_CASE("a cell whose profile mesh fails is left out and named, the rest meshed", "[decompose][mesh]") {
+  DecomposeOptions o;
+  o.merge_substrip_vertices = false;
+  const Run r = decompose(single(models::make_hub_with_lugs(10, 180).mesh), o);
+  REQUIRE(r.fine.columns.size() == 1);
+  std::set<std::int32_t> column_cells;
+  for (const auto& s : r.fine.columns[0].segments) column_cells.insert(s.cell);
+  EmrMeshResult m;
+  REQUIRE_NOTHROW(m = mesh_emr(r.assembly, r.fine, {}));
+  std::string warnings;
+  for (const auto& w : m.warnings) warnings += w + "\n";
+  INFO(warnings);
+  CHECK(std::set<std::int32_t>(m.unmeshed_cells.begin(), m.unmeshed_cells.end()) == column_cells);
+  CHECK_THAT(warnings, Catch::Contains("could not be meshed") && Catch::Contains("left out") &&
+                           Catch::Contains("forced mapping"));
+  bool names_a_column_cell = false;
+  for (auto c : column_cells) names_a_column_cell = names_a_column_cell || warnings.find("cell " + std::to_string(c) + " (sector") != std::string::npos;
+  CHECK(names_a_column_cell);
+  // The revolve cell (the hub outside the column) is meshed, and only it.
+  CHECK(m.mesh.hexes.size() > 0);
+  double revolve_volume = 0;
+  for (const auto& c : r.fine.cells)
+    if (c.kind == CellKind::kRevolve) revolve_volume += c.volume;
+  const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
+  CHECK(c.check.inverted == 0);
+  CHECK(std::abs(c.check.volume - revolve_volume) <= 0.01 * revolve_volume);
+  EmrMeshOptions strict;
+  strict.require_complete = true;
+  CHECK_THROWS_AS(mesh_emr(r.assembly, r.fine, strict), GeometryError);
 }
 
 TEST_CASE("bundled hub and casing: the casing shares the C10 group", "[decompose]") {
@@ -448,3 +497,4 @@ TEST_CASE("symhex decompose writes report.json, emr.json, cells.vtp and profiles
                                      "--out", test::fresh_dir("decompose_bad").string()});
   CHECK(bad.exit_code == 2);
 }
+

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "decompose/decompose_detail.h"
 #include "support/test_support.h"
+#include "symhex/core/tolerance.h"
 #include "symhex/classify/classify_assembly.h"
 #include "symhex/decompose/decompose_assembly.h"
 #include "symhex/io/read_assembly.h"
@@ -178,6 +180,38 @@ TEST_CASE("kurbelwelle crankshaft: residual, with its fraction, in a bounded num
   CHECK(r.emr.volume_fractions.residual > 0.99);
   CHECK(has_warning(r.emr, "residual cell", "'Kurbelwelle'"));
   CHECK(has_warning(r.emr, "is twisted", "'Kurbelwelle'"));
+  check_volume_accounting(r);
+}
+
+// kurbelwelle's one revolve cell is made of regions ~1e-4 thick (areas 1.4e-5 / 8.4e-6; it was
+// meshed into 216 degenerate hexes, min SJ 4e-19): a cell whose regions are all thinner than
+// the contact tolerance is no cell to mesh. It is residual, warned about as a sliver, and its
+// volume stays accounted (no meshable cell of the EMR is thinner than the tolerance).
+TEST_CASE("kurbelwelle crankshaft: the sliver revolve cell is residual, warned about and accounted", "[decompose][real]") {
+  const Run r = decompose_files({"kurbelwelle_crankshaft/Kurbelwelle.stl"});
+  const double tol = make_tolerance(r.assembly.bbox()).contact_abs();
+  CHECK(has_warning(r.emr, "a sliver", "'Kurbelwelle'"));
+  std::size_t slivers = 0;
+  for (const auto& c : r.emr.cells) {
+    double thickest = 0;
+    for (auto reg : c.regions) {
+      double a = 0, perimeter = 0;
+      for (const auto& L : r.emr.graph.regions[reg].loops) {
+        const auto pts = detail::loop_points(r.emr.graph, L);
+        a += detail::loop_area(pts);
+        for (std::size_t i = 0; i < pts.size(); ++i) perimeter += norm(pts[(i + 1) % pts.size()] - pts[i]);
+      }
+      if (perimeter > 0) thickest = std::max(thickest, 2 * std::abs(a) / perimeter);
+    }
+    INFO("cell " << c.id << " " << cell_kind_name(c.kind) << ": thickest region " << thickest << ", tolerance " << tol);
+    if (c.kind == CellKind::kRevolve || c.kind == CellKind::kCore) CHECK(thickest >= tol);
+    if (c.kind == CellKind::kResidual && c.note.find("a sliver") != std::string::npos) {
+      ++slivers;
+      CHECK(thickest < tol);
+    }
+  }
+  CHECK(slivers >= 1);
+  CHECK(count_kind(r.emr, CellKind::kRevolve) == 0);
   check_volume_accounting(r);
 }
 

@@ -868,7 +868,23 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     if (r_core > 0 && p.x < r_core && rtouch[r]) k.kind = 2;
     return k;
   };
-  detail::CellGraphBuild built = detail::build_cell_graph(arr, cuts, key_of, 0.5236, 2 * tol.contact_abs());
+  // Vertices within the contact tolerance of each other on a sub-strip line are one vertex
+  // (merge_line_vertices: the lugs' corner a chord sagitta off the line would leave a kinked
+  // linking side). The arrangement is copied only when something moves.
+  std::vector<detail::MergeLine> merge_lines;
+  for (const auto& c : cols)
+    for (double l : c.substrips)
+      if (options.merge_substrip_vertices) merge_lines.push_back({c.radial_strip, l, c.ext_lo, c.ext_hi});
+  MeridianArrangement merged;
+  std::vector<Vec2> merged_vertices = arr.vertices;
+  const bool any_merged =
+      detail::merge_line_vertices(merged_vertices, cuts, merge_lines, std::max(eps, tol.contact_abs())) > 0;
+  if (any_merged) {
+    merged.vertices = std::move(merged_vertices);
+    merged.edges = arr.edges;
+  }
+  detail::CellGraphBuild built =
+      detail::build_cell_graph(any_merged ? merged : arr, cuts, key_of, 0.5236, 2 * tol.contact_abs());
   emr.graph = std::move(built.graph);
   if (progress) progress("decompose", 0.6);
 
@@ -919,6 +935,31 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     }
     g.regions[r].cell = cell;
     emr.cells[cell].regions.push_back(static_cast<std::int32_t>(r));
+  }
+  // Sliver revolve and core cells: every region thinner than the contact tolerance (twice its
+  // area over its perimeter: kurbelwelle's revolve cell of regions ~1e-4 thick) is no cell to
+  // mesh (its hexes would be degenerate). It is left as a residual cell, its volume accounted
+  // and warned about (a revolve cell is its component's only one: nothing to merge it into).
+  for (EmrCell& cell : emr.cells) {
+    if ((cell.kind != CellKind::kRevolve && cell.kind != CellKind::kCore) || cell.regions.empty()) continue;
+    double thickest = 0, area = 0;
+    for (auto r : cell.regions) {
+      double a = 0, perimeter = 0;
+      for (const auto& Lp : g.regions[r].loops) {
+        const auto pts = detail::loop_points(g, Lp);
+        a += detail::loop_area(pts);
+        for (std::size_t i = 0; i < pts.size(); ++i) perimeter += norm(pts[(i + 1) % pts.size()] - pts[i]);
+      }
+      area += a;
+      if (perimeter > 0) thickest = std::max(thickest, 2 * std::abs(a) / perimeter);
+    }
+    if (thickest >= tol.contact_abs()) continue;
+    std::ostringstream why;
+    why << "a sliver: its " << cell.regions.size() << " (r, z) region(s) of area " << area << " are at most " << thickest
+        << " thick, thinner than the contact tolerance " << tol.contact_abs();
+    cell.note = why.str();
+    cell.kind = CellKind::kResidual;
+    cell.order = 0;
   }
 
   // ---- columns: segments and their four sides -----------------------------------------------------------

@@ -59,6 +59,21 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& arrangement, const st
                                 const std::function<FaceKey(const Vec2&)>& key_of, double feature_angle_rad,
                                 double sliver_width);
 
+/// A line along which nearby cell-graph vertices are merged (merge_line_vertices): s = `s`
+/// (r when `radial` is false, z when true) for the other coordinate e in [e_lo, e_hi].
+struct MergeLine {
+  bool radial = false;
+  double s = 0, e_lo = 0, e_hi = 0;
+};
+
+/// Arrangement vertices and cut ends within `tol_abs` of a line that lie within `tol_abs` of
+/// each other along it (clusters spanning at most `tol_abs` in e) are moved onto one of them,
+/// the one nearest the line (ties: lowest e, then lowest s): a box united with a faceted
+/// surface leaves its corner a chord sagitta off the sub-strip line, and the short piece between
+/// the two would be a kinked linking side. Returns the number of points moved.
+int merge_line_vertices(std::vector<Vec2>& vertices, std::vector<CutSegment>& cuts, const std::vector<MergeLine>& lines,
+                        double tol_abs);
+
 /// Even-odd point-in-loops test.
 bool point_in_loops(const std::vector<std::vector<Vec2>>& loops, const Vec2& p);
 

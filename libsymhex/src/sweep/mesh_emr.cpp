@@ -8,6 +8,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
+#include <regex>
 #include <sstream>
 
 #include "sweep_detail.h"
@@ -218,8 +220,9 @@ void side_by_side_layers(const detail::ProfileMesh& pm, const CellGraph& g, cons
 
 }  // namespace
 
-EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOptions& options,
-                       const ProgressFn& progress) {
+// One meshing run; mesh_emr (below) retries it with a cell whose profile mesh failed left out.
+static EmrMeshResult mesh_emr_once(const Assembly& assembly, const Emr& emr, const EmrMeshOptions& options,
+                                   const ProgressFn& progress) {
   EmrMeshResult res;
   auto clock = std::chrono::steady_clock::now();
   auto lap = [&](const char* stage) {
@@ -549,6 +552,59 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
   lap("join");
   if (progress) progress("join", 1.0);
   return res;
+}
+
+namespace {
+
+// The cell named by a failure of the cell graph's quad mesh (its regions are named
+// "component '...' cell N region R", mesh_emr_profile.cpp): -1 when none is named.
+std::int32_t find_failed_profile_cell(const Emr& emr, const std::string& message) {
+  static const std::regex named("' cell ([0-9]{1,9}) region ([0-9]{1,9})");
+  std::smatch m;
+  if (!std::regex_search(message, m, named)) return -1;
+  const long cell = std::stol(m[1].str()), region = std::stol(m[2].str());
+  if (region >= static_cast<long>(emr.graph.regions.size()) || cell >= static_cast<long>(emr.cells.size())) return -1;
+  if (emr.graph.regions[region].cell != cell) return -1;
+  return static_cast<std::int32_t>(cell);
+}
+
+}  // namespace
+
+// A cell whose region cannot be quad-meshed fails the one quad mesh of the whole cell graph:
+// that cell (a sector cell: its whole column; a stacked band: the stack) is made residual,
+// with the failure as its note, and the assembly meshed again without it, so one bad cell is
+// reported and left out instead of failing the whole mesh. At most 8 cells are left out so.
+EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOptions& options,
+                       const ProgressFn& progress) {
+  std::optional<Emr> patched;
+  for (int attempt = 0;; ++attempt) {
+    const Emr& current = patched ? *patched : emr;
+    try {
+      return mesh_emr_once(assembly, current, options, progress);
+    } catch (const GeometryError& e) {
+      if (options.require_complete || attempt >= 8) throw;
+      const std::int32_t failed = find_failed_profile_cell(current, e.what());
+      if (failed < 0 || current.cells[failed].kind == CellKind::kResidual) throw;
+      if (!patched) patched = emr;
+      Emr& p = *patched;
+      std::vector<std::int32_t> out{failed};
+      const EmrCell& fc = p.cells[failed];
+      if (fc.kind == CellKind::kSector && fc.column >= 0) {
+        for (const EmrCell& other : p.cells)
+          if (other.kind == CellKind::kSector && other.column == fc.column && other.id != failed) out.push_back(other.id);
+      } else if (fc.kind == CellKind::kTransition && fc.transition >= 0 &&
+                 fc.transition < static_cast<std::int32_t>(p.transitions.size())) {
+        for (std::int32_t m : p.transitions[fc.transition].stack)
+          if (p.transitions[m].cell != failed) out.push_back(p.transitions[m].cell);
+      }
+      const std::string why = "could not be meshed (" + cell_name(assembly, current, failed) + ": " + e.what() + ")";
+      for (std::int32_t c : out) {
+        p.cells[c].kind = CellKind::kResidual;
+        p.cells[c].order = 0;
+        p.cells[c].note = why;
+      }
+    }
+  }
 }
 
 }  // namespace symhex

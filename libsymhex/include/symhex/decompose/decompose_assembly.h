@@ -26,6 +26,11 @@ struct DecomposeOptions {
   /// sectors yet, so raising M_g only costs: +9 to +29 % hexes on the bundled examples, and
   /// hub_casing's coarse band no longer fits).
   bool reflection_may_raise_divisions = false;
+  /// Cell-graph vertices within the contact tolerance of each other on a sub-strip line are
+  /// merged into one (a box united with a faceted surface leaves its corner a chord sagitta off
+  /// the line: without the merge, a short kinked piece of linking side). false: the old graph
+  /// (tests of per-cell failure handling).
+  bool merge_substrip_vertices = true;
   ToleranceOptions tolerance;
 };
 
