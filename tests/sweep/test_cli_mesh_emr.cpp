@@ -192,6 +192,19 @@ TEST_CASE("symhex mesh: --require-complete fails on a residual cell and writes n
   CHECK_FALSE(std::filesystem::exists(out));
 }
 
+// kurbelwelle_crankshaft decomposes into residual cells only (order-1 twisted or not
+// four-sided columns, and its sliver revolve cell): there is nothing to mesh. That is an error
+// naming the cells (exit 1, nothing written), not an empty mesh file and exit 0.
+TEST_CASE("symhex mesh: an input with no meshable cell fails and writes nothing", "[sweep][cli][emr][real]") {
+  const auto out = fresh_dir("emr_nothing") / "out";
+  const std::string in = shared_data("kurbelwelle_crankshaft/Kurbelwelle.stl").string();
+  const auto r = run_symhex({"mesh", in, "--quiet", "--out", out.string()});
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("nothing could be meshed") && Catch::Contains("residual") &&
+                        Catch::Contains("Kurbelwelle"));
+  CHECK_FALSE(std::filesystem::exists(out));
+}
+
 namespace {
 void check_fixture_complete(const std::string& name, const symhex::models::Fixture& f) {
   const auto dir = fresh_dir("emr_fixtures");

@@ -137,6 +137,30 @@ int run_mesh(const std::vector<std::string>& argv) {
     warnings.insert(warnings.end(), er.warnings.begin(), er.warnings.end());
     if (!args.flags.count("quiet"))
       for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (er.mesh.hexes.empty()) {
+      // An empty mesh is no result: say why (the first cells left out and their notes) and
+      // write nothing, rather than a mesh file without elements and exit 0.
+      std::ostringstream msg;
+      msg << "nothing could be meshed: all " << emr.cells.size() << " cells are residual or left out";
+      int listed = 0;
+      for (const EmrCell& c : emr.cells) {
+        if (listed == 3) { msg << "; ..."; break; }
+        msg << (listed ? "; " : " (") << "cell " << c.id << " " << cell_kind_name(c.kind) << " of '"
+            << (c.component >= 0 && c.component < static_cast<int>(input.assembly.components.size())
+                    ? input.assembly.components[c.component].name
+                    : std::string("?"))
+            << "'";
+        std::string why = c.note;
+        if (why.empty())  // a cell mesh_emr left out: its warning says why
+          for (const std::string& w : er.warnings)
+            if (w.rfind("cell " + std::to_string(c.id) + " (", 0) == 0) { why = w; break; }
+        if (!why.empty()) msg << ": " << why.substr(0, 240);
+        ++listed;
+      }
+      if (listed) msg << ")";
+      msg << "; `symhex decompose` shows the cells";
+      throw GeometryError(msg.str());
+    }
     Json cells = Json::array();
     for (const EmrCell& c : emr.cells) {
       core_cells += c.kind == CellKind::kCore;
