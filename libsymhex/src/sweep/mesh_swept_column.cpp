@@ -133,30 +133,6 @@ double polygon_hausdorff(const std::vector<Vec2>& a, const std::vector<Vec2>& b)
 // are preserved on that surface, so quads shaped in (U, V) keep their shape in 3D.
 // ---------------------------------------------------------------------------------------
 
-struct SectionPlane {
-  std::vector<double> U;  // per layer node index
-  double rref = 0, theta_mid = 0;
-
-  double u_of_t(double t) const {
-    const int C = static_cast<int>(U.size()) - 1;
-    if (t <= 0) return U[0];
-    if (t >= C) return U[C];
-    const int i = std::min(static_cast<int>(std::floor(t)), C - 1);
-    const double f = t - i;
-    return U[i] * (1 - f) + U[i + 1] * f;
-  }
-  double t_of_u(double u) const {
-    const int C = static_cast<int>(U.size()) - 1;
-    if (u <= U[0]) return 0;
-    if (u >= U[C]) return C;
-    int i = static_cast<int>(std::upper_bound(U.begin(), U.end(), u) - U.begin()) - 1;
-    i = std::clamp(i, 0, C - 1);
-    return i + (u - U[i]) / (U[i + 1] - U[i]);
-  }
-  double v_of_theta(double th) const { return rref * (th - theta_mid); }
-  double theta_of_v(double v) const { return theta_mid + v / rref; }
-};
-
 // A layer's U coordinate per node index t (piecewise linear between nodes): the reference
 // layer's own table, or another layer's conformal arc length fitted onto it between anchors.
 struct UMap {
@@ -179,6 +155,27 @@ struct UMap {
     return i + (u - U[i]) / (U[i + 1] - U[i]);
   }
 };
+
+// The section plane: the reference layer's U table (UMap) and the (θ <-> v) scale.
+struct SectionPlane : UMap {
+  double rref = 0, theta_mid = 0;
+
+  double v_of_theta(double th) const { return rref * (th - theta_mid); }
+  double theta_of_v(double v) const { return theta_mid + v / rref; }
+};
+
+// A layer polyline's conformal arc length U (x = r): dU = rref |dp| (ln rb - ln ra) / (rb - ra),
+// U[0] = 0. Returns the first segment along which U does not increase, or -1.
+int measure_conformal_arc_length(const std::vector<Vec2>& poly, double rref, std::vector<double>& U) {
+  U.assign(poly.size(), 0.0);
+  for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
+    const double len = norm(poly[i + 1] - poly[i]), ra = poly[i].x, rb = poly[i + 1].x;
+    const double w = std::abs(rb - ra) > 1e-12 * std::max(ra, rb) ? std::log(rb / ra) / (rb - ra) : 1.0 / ra;
+    U[i + 1] = U[i] + rref * len * w;
+    if (!(U[i + 1] > U[i])) return static_cast<int>(i);
+  }
+  return -1;
+}
 
 // Node-wise improvement: each node of `nodes` (in that order: deterministic) goes to the best of
 // a few candidates (towards its edge neighbours' mean, towards pull[j] when given, small steps
@@ -528,13 +525,8 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   SectionPlane plane;
   plane.rref = point_at(ref, 0.5 * C).x;
   plane.theta_mid = 0.5 * (theta_b + theta_e);
-  plane.U.assign(C + 1, 0.0);
-  for (int i = 0; i < C; ++i) {
-    const double len = norm(ref[i + 1] - ref[i]), ra = ref[i].x, rb = ref[i + 1].x;
-    const double w = std::abs(rb - ra) > 1e-12 * std::max(ra, rb) ? std::log(rb / ra) / (rb - ra) : 1.0 / ra;
-    plane.U[i + 1] = plane.U[i] + plane.rref * len * w;
-    if (!(plane.U[i + 1] > plane.U[i])) throw GeometryError(name + ": zero-length layer segment " + std::to_string(i));
-  }
+  if (const int bad = measure_conformal_arc_length(ref, plane.rref, plane.U); bad >= 0)
+    throw GeometryError(name + ": zero-length layer segment " + std::to_string(bad));
   const double U0 = plane.U[0], UC = plane.U[C];
   const double V0 = plane.v_of_theta(theta_b), V1 = plane.v_of_theta(theta_e);
   // Each layer's U per node index: its own conformal arc length (the reference's formula),
@@ -553,13 +545,8 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   const UMap ref_map{plane.U};
   auto umap_of = [&](const std::vector<Vec2>& poly) -> UMap {
     if (static_cast<int>(poly.size()) != C + 1) return ref_map;
-    std::vector<double> raw(C + 1, 0.0);
-    for (int i = 0; i < C; ++i) {
-      const double len = norm(poly[i + 1] - poly[i]), ra = poly[i].x, rb = poly[i + 1].x;
-      const double w = std::abs(rb - ra) > 1e-12 * std::max(ra, rb) ? std::log(rb / ra) / (rb - ra) : 1.0 / ra;
-      raw[i + 1] = raw[i] + plane.rref * len * w;
-      if (!(raw[i + 1] > raw[i])) return ref_map;
-    }
+    std::vector<double> raw;
+    if (measure_conformal_arc_length(poly, plane.rref, raw) >= 0) return ref_map;
     UMap m{plane.U};
     double dev = 0;
     for (std::size_t a = 0; a + 1 < anchors.size(); ++a) {
