@@ -167,47 +167,29 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
   };
   row("classify", {t_classify, 0, 0, true, -1, -1}, "not part of the stage");
   row("meridian", {t_meridian, 0, 0, true, -1, -1}, "not part of the stage");
-  row("stage_predicates", in_child([&] {
-        const auto s = std::chrono::steady_clock::now();
-        const InterfaceResult r = find_interfaces(a, cls, arr, po);
-        double area = 0;
-        for (const auto& i : r.interfaces)
-          if (i.method != "meridian") area += i.area;
-        return std::make_pair(seconds(s), area);
-      }),
+  // One find_interfaces run in a forked child: its seconds and the 3D interfaces' area.
+  auto timed_stage = [&](const InterfaceOptions& o, bool print_split) {
+    return in_child([&] {
+      const auto s = std::chrono::steady_clock::now();
+      const InterfaceResult r = find_interfaces(a, cls, arr, o);
+      double area = 0;
+      for (const auto& i : r.interfaces)
+        if (i.method != "meridian") area += i.area;
+      const double total = seconds(s);
+      if (print_split)
+        std::fprintf(stderr, "%s: nef %.4f s, predicates %.4f s\n", name.c_str(), r.seconds_nef, r.seconds_predicates);
+      return std::make_pair(total, area);
+    });
+  };
+  row("stage_predicates", timed_stage(po, false),
       "find_interfaces, predicate path only (zone symmetry on, the default options otherwise)");
-  Measured nef_only;
-  const Measured stage = in_child([&] {
-    const auto s = std::chrono::steady_clock::now();
-    const InterfaceResult r = find_interfaces(a, cls, arr, InterfaceOptions{});
-    double area = 0;
-    for (const auto& i : r.interfaces)
-      if (i.method != "meridian") area += i.area;
-    const double total = seconds(s);
-    std::fprintf(stderr, "%s: nef %.4f s, predicates %.4f s\n", name.c_str(), r.seconds_nef, r.seconds_predicates);
-    return std::make_pair(total, area);
-  });
-  row("stage_nef", stage, "find_interfaces, predicates + Nef on the master sector zone");
+  row("stage_nef", timed_stage(InterfaceOptions{}, true), "find_interfaces, predicates + Nef on the master sector zone");
   InterfaceOptions whole;
   whole.use_zone_symmetry = false;
-  row("stage_nef_whole_turn", in_child([&] {
-        const auto s = std::chrono::steady_clock::now();
-        const InterfaceResult r = find_interfaces(a, cls, arr, whole);
-        double area = 0;
-        for (const auto& i : r.interfaces)
-          if (i.method != "meridian") area += i.area;
-        return std::make_pair(seconds(s), area);
-      }),
+  row("stage_nef_whole_turn", timed_stage(whole, false),
       "find_interfaces, predicates + Nef, use_zone_symmetry = false (the pair test on the whole turn)");
   whole.merge_coplanar_facets = false;
-  row("stage_nef_session5", in_child([&] {
-        const auto s = std::chrono::steady_clock::now();
-        const InterfaceResult r = find_interfaces(a, cls, arr, whole);
-        double area = 0;
-        for (const auto& i : r.interfaces)
-          if (i.method != "meridian") area += i.area;
-        return std::make_pair(seconds(s), area);
-      }),
+  row("stage_nef_session5", timed_stage(whole, false),
       "find_interfaces, predicates + Nef, zone symmetry and coplanar merge off (session 5's algorithm)");
   row("corefine", in_child([&] {
         Mesh ma, mb;
@@ -225,7 +207,6 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
       }),
       "PMP::corefine of every pair of whole meshes (no area extracted)");
   (void)area3d;
-  (void)nef_only;
 }
 
 }  // namespace
