@@ -203,6 +203,29 @@ TEST_CASE("forced mapping: an inverting map is an error naming the region, not a
   in.regions[0].corners = {0, 1, 2, 5};
   CHECK_THROWS_AS(mesh_quad_regions(in), GeometryError);
   CHECK_THROWS_WITH(mesh_quad_regions(in), Catch::Contains("band 7") && Catch::Contains("forced mapping"));
+  // It is a QuadRegionError carrying the region's label (mesh_emr leaves that cell out by it).
+  in.regions[0].label = 41;
+  try {
+    mesh_quad_regions(in);
+    FAIL("expected a QuadRegionError");
+  } catch (const QuadRegionError& e) {
+    CHECK(e.region_label() == 41);
+  }
+  // An infeasible count (no region at fault) is a plain GeometryError, not a region's.
+  QuadMeshInput bad = make_polygon_input({{0, 0}, {4, 0}, {4, 1}, {0, 1}}, {}, 0.25);
+  bad.curves[0].mode = bad.curves[2].mode = CurveMode::kIntervals;
+  bad.curves[0].intervals = 4;
+  bad.curves[2].intervals = 5;
+  bad.regions[0].corners = {0, 1, 2, 3};
+  CHECK_THROWS_AS(mesh_quad_regions(bad), GeometryError);
+  bool region_error = false;
+  try {
+    mesh_quad_regions(bad);
+  } catch (const QuadRegionError&) {
+    region_error = true;
+  } catch (const GeometryError&) {
+  }
+  CHECK_FALSE(region_error);
 }
 
 TEST_CASE("forced mapping: malformed corners are input errors", "[quadmesh]") {

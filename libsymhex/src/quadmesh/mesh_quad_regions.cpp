@@ -652,7 +652,7 @@ QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOpt
       best = 1.0;
       for (const Quad& q : quads) best = std::min(best, detail::quad_scaled_jacobian(nodes, q));
       if (!(best > 0))
-        throw GeometryError("quadmesh: " + region_name(in, r) +
+        throw QuadRegionError(rg.label, "quadmesh: " + region_name(in, r) +
                             ": the forced mapping between the given corners inverts or degenerates a quad "
                             "(min scaled Jacobian " + std::to_string(best) + "); move the corners or split the region");
       method = "mapped";
@@ -742,7 +742,7 @@ QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOpt
       try {
         fq = detail::mesh_free_region_best(nodes, boundary, h, options.smoothing_iterations, 20000);
       } catch (const GeometryError& e) {
-        if (best <= 0) throw GeometryError("quadmesh: " + region_name(in, r) + ": " + e.what());
+        if (best <= 0) throw QuadRegionError(rg.label, "quadmesh: " + region_name(in, r) + ": " + e.what());
         fq.clear();
       }
       double fbest = fq.empty() ? -2 : 1.0;
@@ -759,7 +759,7 @@ QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOpt
       }
     }
     if (best <= 0)
-      throw GeometryError("quadmesh: " + region_name(in, r) + ": cannot mesh without an inverted quad (min scaled Jacobian " +
+      throw QuadRegionError(rg.label, "quadmesh: " + region_name(in, r) + ": cannot mesh without an inverted quad (min scaled Jacobian " +
                           std::to_string(best) + ")");
     RegionMeshReport rep;
     rep.name = region_name(in, r);

@@ -9,13 +9,13 @@
 #include <map>
 #include <numeric>
 #include <optional>
-#include <regex>
 #include <sstream>
 
 #include "sweep_detail.h"
 #include "sweep_detail_profile.h"
 #include "symhex/core/error.h"
 #include "symhex/core/tolerance.h"
+#include "symhex/quadmesh/mesh_quad_regions.h"
 #include "symhex/sweep/mesh_swept_column.h"
 #include "symhex/sweep/mesh_transition_band.h"
 
@@ -39,20 +39,9 @@ struct CellOutput {
   std::vector<std::int32_t> unmeshed;  // cells left out
 };
 
-const char* kind_text(CellKind k) {
-  switch (k) {
-    case CellKind::kRevolve: return "revolve";
-    case CellKind::kSector: return "sector";
-    case CellKind::kCore: return "core";
-    case CellKind::kTransition: return "transition";
-    case CellKind::kResidual: return "residual";
-  }
-  return "?";
-}
-
 std::string cell_name(const Assembly& a, const Emr& emr, std::int32_t c) {
   const EmrCell& cell = emr.cells[c];
-  std::string s = "cell " + std::to_string(c) + " (" + kind_text(cell.kind);
+  std::string s = "cell " + std::to_string(c) + " (" + cell_kind_name(cell.kind);
   if (cell.component >= 0 && cell.component < static_cast<std::int32_t>(a.components.size()))
     s += " of component '" + a.components[cell.component].name + "'";
   return s + ")";
@@ -556,16 +545,15 @@ static EmrMeshResult mesh_emr_once(const Assembly& assembly, const Emr& emr, con
 
 namespace {
 
-// The cell named by a failure of the cell graph's quad mesh (its regions are named
-// "component '...' cell N region R", mesh_emr_profile.cpp): -1 when none is named.
-std::int32_t find_failed_profile_cell(const Emr& emr, const std::string& message) {
-  static const std::regex named("' cell ([0-9]{1,9}) region ([0-9]{1,9})");
-  std::smatch m;
-  if (!std::regex_search(message, m, named)) return -1;
-  const long cell = std::stol(m[1].str()), region = std::stol(m[2].str());
-  if (region >= static_cast<long>(emr.graph.regions.size()) || cell >= static_cast<long>(emr.cells.size())) return -1;
-  if (emr.graph.regions[region].cell != cell) return -1;
-  return static_cast<std::int32_t>(cell);
+// The cell whose region the cell graph's quad mesh could not mesh (QuadRegionError's label
+// is the cell-graph region index, mesh_emr_profile.cpp): -1 when the error names no region.
+std::int32_t find_failed_profile_cell(const Emr& emr, const GeometryError& error) {
+  const auto* region_error = dynamic_cast<const QuadRegionError*>(&error);
+  if (!region_error) return -1;
+  const std::int32_t region = region_error->region_label();
+  if (region < 0 || region >= static_cast<std::int32_t>(emr.graph.regions.size())) return -1;
+  const std::int32_t cell = emr.graph.regions[region].cell;
+  return cell >= 0 && cell < static_cast<std::int32_t>(emr.cells.size()) ? cell : -1;
 }
 
 }  // namespace
@@ -583,7 +571,7 @@ EmrMeshResult mesh_emr(const Assembly& assembly, const Emr& emr, const EmrMeshOp
       return mesh_emr_once(assembly, current, options, progress);
     } catch (const GeometryError& e) {
       if (options.require_complete || attempt >= 8) throw;
-      const std::int32_t failed = find_failed_profile_cell(current, e.what());
+      const std::int32_t failed = find_failed_profile_cell(current, e);
       if (failed < 0 || current.cells[failed].kind == CellKind::kResidual) throw;
       if (!patched) patched = emr;
       Emr& p = *patched;

@@ -24,12 +24,25 @@
 #include <string>
 #include <vector>
 
+#include "symhex/core/error.h"
 #include "symhex/core/quad_mesh.h"
 #include "symhex/quadmesh/interval_assignment.h"
 #include "symhex/quadmesh/measure_quad_quality.h"
 #include "symhex/quadmesh/quad_mesh_input.h"
 
 namespace symhex {
+
+/// One region that cannot be meshed (an inverted or degenerate quad whatever the method):
+/// a GeometryError that also carries the region's Region::label, so that a caller meshing
+/// many cells in one graph can leave that region's cell out and mesh the rest again.
+class QuadRegionError : public GeometryError {
+ public:
+  QuadRegionError(std::int32_t region_label, const std::string& message) : GeometryError(message), label_(region_label) {}
+  std::int32_t region_label() const { return label_; }
+
+ private:
+  std::int32_t label_;
+};
 
 struct QuadMeshOptions {
   bool allow_mapped = true;
