@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "models/models.h"
@@ -15,6 +16,11 @@ namespace {
 const double kR = 10, kL = 100;
 
 TriangleMesh make_shaft() { return models::make_cylinder(kR, 0, kL, 96); }
+
+/// With SYMHEX_TEST_OBJ_DIR set, the model is written there as NAME.obj (for `symhex mesh`).
+void write_if_asked(const TriangleMesh& mesh, const std::string& name) {
+  if (const char* dir = std::getenv("SYMHEX_TEST_OBJ_DIR")) models::write_obj(std::string(dir) + "/" + name + ".obj", {Component{name, "", 0, mesh}});
+}
 
 void print_cells(const std::string& name, const Emr& e) {
   const auto& vf = e.volume_fractions;
@@ -58,10 +64,12 @@ TEST_CASE("shafts: a plain shaft is a core below r_core and a revolve cell", "[d
 
 // The keyway: a 3 x 3 slot z 30-70 at the surface (x 8..11, |y| <= 1.5): one pocket, order 1,
 // walls parallel to the axis: an order-1 axial column (a sweepable n = 1 sector, not residual)
-// in r 8-10 above a core. Known failure (session 5): the column (r 8.14-9.995) is found, but its
-// sector cell takes the whole shaft (31,158 of 31,158) and no core is made (r_core 0).
-TEST_CASE("shafts: a keyway is an order-1 axial column at the surface above the core", "[decompose][shaft][!mayfail]") {
+// in r 8-10 above a core. Until session 7 the meridian arrangement had no region for the shaft
+// but the keyway's footprint (the chains of a component with non-axisymmetric faces were not
+// closed on the axis), so the sector cell took the whole shaft and no core was made.
+TEST_CASE("shafts: a keyway is an order-1 axial column at the surface above the core", "[decompose][shaft]") {
   const TriangleMesh shaft = models::subtract(make_shaft(), models::make_box({8, -1.5, 30}, {11, 1.5, 70}));
+  write_if_asked(shaft, "keyed_shaft");
   const auto r = test::run_decompose(test::make_single_assembly(shaft, "keyed_shaft"), {}, true, false);
   print_cells("keyway shaft", r.fine);
   const Emr& e = r.fine;
@@ -76,12 +84,18 @@ TEST_CASE("shafts: a keyway is an order-1 axial column at the surface above the 
 }
 
 // The cross hole: a radial hole of radius 2 through the shaft at z = 50 (along x): two openings
-// 180° apart, so a C2 radial column z 48-52 across the shaft. Known failure (session 5): the
-// hole's footprint comes out as 15 sliver C2 "oblique" columns at r 9.995-10 (the hole's rims on
-// the faceted cylinder), all residual, some with negative cell volumes.
+// 180° apart, so a C2 radial column z 48-52 across the shaft. Until session 7 the hole's
+// footprint came out as 15 sliver C2 "oblique" columns at r 9.995-10 (the hole's rims on the
+// faceted cylinder: the wall's triangles run through the axis between vertices at r 10). Now one
+// feature (footprints sharing faces pooled, its image folded down to r 0, its walls parallel to
+// one radial direction): a C2 radial column z 45.4-54.6 across the shaft. Known failure: the rim
+// slivers at r 9.995-10 make its segments not four-sided (residual, some cells of negative
+// volume), and the C2 instances (the halves either side of the plane along the hole) leave no
+// angular gap for the sector cut.
 TEST_CASE("shafts: a radial cross hole is a column across the shaft, accounted", "[decompose][shaft][!mayfail]") {
   const TriangleMesh hole = models::rotate(models::make_cylinder(2, -12, 12, 32), Axis{{0, 0, 0}, {0, 1, 0}}, M_PI / 2);
   const TriangleMesh shaft = models::subtract(make_shaft(), models::translate(hole, {0, 0, 50}));
+  write_if_asked(shaft, "cross_drilled_shaft");
   const auto r = test::run_decompose(test::make_single_assembly(shaft, "cross_drilled_shaft"), {}, true, false);
   print_cells("cross-hole shaft", r.fine);
   const Emr& e = r.fine;

@@ -64,6 +64,7 @@ struct Feature {
   // Angular coverage of the master instance: [theta_lo, theta_lo + theta_width] (absolute).
   double theta_lo = 0, theta_width = kTwoPi;
   std::vector<double> levels;           // transverse feature levels (z axial-like, r radial)
+  double note_fold = -1;                // >= 0: its faces' image folds at this radius (below the outline)
   bool twisted = false;
   double drift_rad = 0;
   double dev_axial = 0, dev_radial = 0;
@@ -130,6 +131,65 @@ std::pair<double, double> robust_extent(const std::vector<std::vector<Vec2>>& lo
     if (width[i] > threshold_frac * wmax) { first = std::min(first, i); last = i; }
   if (first == width.size()) return {ev.front(), ev.back()};
   return {ev[first], ev[last + 1]};
+}
+
+/// The distance from the axis to a triangle (the nearest radius on it, not only at its vertices).
+double distance_to_axis(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& tri, const CylindricalFrame& frame) {
+  Vec2 p[3];
+  for (int k = 0; k < 3; ++k) {
+    const Cylindrical c = frame.to_cylindrical(mesh.vertices[tri[k]]);
+    p[k] = {c.r * std::cos(c.theta), c.r * std::sin(c.theta)};
+  }
+  const double a = cross(p[1] - p[0], p[2] - p[0]);
+  if (a != 0) {  // the axis pierces the projected triangle
+    const double w0 = cross(p[1], p[2]), w1 = cross(p[2], p[0]), w2 = cross(p[0], p[1]);
+    if ((w0 >= 0 && w1 >= 0 && w2 >= 0 && a > 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0 && a < 0)) return 0;
+  }
+  double d = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 u = p[k], v = p[(k + 1) % 3], e = v - u;
+    const double l2 = dot(e, e);
+    const double t = l2 > 0 ? std::clamp(-dot(u, e) / l2, 0.0, 1.0) : 0.0;
+    d = std::min(d, norm(u + e * t));
+  }
+  return d;
+}
+
+/// Area-weighted min(|n·v|, |n × v|) of the triangles `tris` not normal to a cylindrical basis
+/// direction, for the direction v ⟂ the axis that their normals are most nearly perpendicular to
+/// (the smaller eigenvector of the normals' in-plane second moment): small when the walls are
+/// parallel to one radial direction (a straight radial hole), whatever its instances' centres.
+double deviation_from_best_radial(const TriangleMesh& mesh, const std::vector<std::size_t>& tris, const CylindricalFrame& frame) {
+  double sxx = 0, sxy = 0, syy = 0;
+  std::vector<std::pair<Vec3, double>> normals;
+  for (std::size_t t : tris) {
+    const auto& T = mesh.triangles[t];
+    const Vec3 a = mesh.vertices[T[0]], b = mesh.vertices[T[1]], c = mesh.vertices[T[2]];
+    Vec3 n = cross(b - a, c - a);
+    const double A = 0.5 * norm(n);
+    if (!(A > 0)) continue;
+    n = n / (2 * A);
+    const Cylindrical cc = frame.to_cylindrical((a + b + c) / 3.0);
+    const Vec3 er = frame.e_x() * std::cos(cc.theta) + frame.e_y() * std::sin(cc.theta);
+    const Vec3 et = frame.e_y() * std::cos(cc.theta) - frame.e_x() * std::sin(cc.theta);
+    if (std::max({std::abs(dot(n, frame.e_z())), std::abs(dot(n, er)), std::abs(dot(n, et))}) > 0.995) continue;
+    const double nx = dot(n, frame.e_x()), ny = dot(n, frame.e_y());
+    sxx += A * nx * nx;
+    sxy += A * nx * ny;
+    syy += A * ny * ny;
+    normals.push_back({n, A});
+  }
+  if (normals.empty()) return 1;
+  // The smaller eigenvalue's eigenvector of [[sxx, sxy], [sxy, syy]].
+  const double phi = 0.5 * std::atan2(2 * sxy, sxx - syy) + M_PI / 2;
+  const Vec3 v = frame.e_x() * std::cos(phi) + frame.e_y() * std::sin(phi);
+  double dev = 0, area = 0;
+  for (const auto& [n, A] : normals) {
+    const double d = std::abs(dot(n, v));
+    dev += A * std::min(d, std::sqrt(std::max(0.0, 1 - d * d)));
+    area += A;
+  }
+  return dev / area;
 }
 
 /// The smallest arc [lo, lo + width] holding every angle (radians).
@@ -274,10 +334,41 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   };
 
   // ---- features -------------------------------------------------------------------------------
+  // Footprints of one component that share a face are one feature: a face's image is one
+  // region, and the outline footprints split it where it folds (a cross hole's wall through the
+  // axis: its triangles span r 0-10 but their vertices lie at r 10, so its outline is 15 slivers
+  // at the rims). Grouped in footprint order; the group's faces and loops are pooled.
+  std::vector<std::int32_t> fp_group(arr.footprints.size());
+  std::iota(fp_group.begin(), fp_group.end(), 0);
+  {
+    std::function<std::int32_t(std::int32_t)> root = [&](std::int32_t x) { return fp_group[x] == x ? x : fp_group[x] = root(fp_group[x]); };
+    std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> first_with_face;  // (component, face) -> footprint
+    for (std::size_t f = 0; f < arr.footprints.size(); ++f)
+      for (auto face : arr.footprints[f].faces) {
+        auto [it, fresh] = first_with_face.emplace(std::make_pair(arr.footprints[f].component, face), static_cast<std::int32_t>(f));
+        if (fresh) continue;
+        const std::int32_t a = root(it->second), b = root(static_cast<std::int32_t>(f));
+        if (a != b) fp_group[std::max(a, b)] = std::min(a, b);
+      }
+    for (std::size_t f = 0; f < fp_group.size(); ++f) fp_group[f] = root(static_cast<std::int32_t>(f));
+  }
   std::vector<Feature> features;
+  std::vector<std::vector<std::int32_t>> feature_footprints;  // every footprint of a feature (grouped ones)
   for (std::size_t f = 0; f < arr.footprints.size(); ++f) {
-    const Footprint& fp = arr.footprints[f];
+    if (fp_group[f] != static_cast<std::int32_t>(f)) continue;  // pooled into its group's first footprint
+    Footprint fp = arr.footprints[f];
     if (fp.component < 0 || master_of[fp.component] != fp.component) continue;  // congruent member: the master's rotation
+    std::vector<std::int32_t> group_fps{static_cast<std::int32_t>(f)};
+    for (std::size_t o = f + 1; o < arr.footprints.size(); ++o)
+      if (fp_group[o] == static_cast<std::int32_t>(f)) {
+        group_fps.push_back(static_cast<std::int32_t>(o));
+        const Footprint& other = arr.footprints[o];
+        fp.faces.insert(fp.faces.end(), other.faces.begin(), other.faces.end());
+        fp.loops.insert(fp.loops.end(), other.loops.begin(), other.loops.end());
+        fp.order = std::gcd(std::max(1, fp.order), std::max(1, other.order));
+      }
+    std::sort(fp.faces.begin(), fp.faces.end());
+    fp.faces.erase(std::unique(fp.faces.begin(), fp.faces.end()), fp.faces.end());
     Feature ft;
     ft.footprint = static_cast<std::int32_t>(f);
     ft.component = fp.component;
@@ -350,7 +441,14 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     const double straight = 0.1;  // area-weighted min(|n·e|, |n × e|): walls parallel or perpendicular
     if (dev_z <= straight) { ft.sweep = SweepKind::kAxial; ft.radial_strip = false; }
     else if (dev_c <= straight) { ft.sweep = SweepKind::kRadial; ft.radial_strip = true; }
-    else { ft.sweep = SweepKind::kOblique; ft.radial_strip = mean_z > mean_c; }
+    else if (const double dev_h = deviation_from_best_radial(mesh, tris, frame); dev_h <= straight) {
+      // A radial hole through the axis: its C2 instances may be the halves on either side of a
+      // plane along the hole, whose centre direction is across it; its walls are parallel to
+      // one direction ⟂ the axis all the same.
+      ft.sweep = SweepKind::kRadial;
+      ft.radial_strip = true;
+      ft.dev_radial = dev_h;
+    } else { ft.sweep = SweepKind::kOblique; ft.radial_strip = mean_z > mean_c; }
     // Strip and extent from the footprint (robust to zero-width slivers).
     const auto se = robust_extent(fp.loops, ft.radial_strip ? 1 : 0, 0.02);
     ft.strip_lo = se.first;
@@ -358,6 +456,18 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     const auto oe = robust_extent(fp.loops, ft.radial_strip ? 0 : 1, 0.02);
     ft.other_lo = oe.first;
     ft.other_hi = oe.second;
+    // A face passing nearer the axis than its vertices (a wall through the axis) folds its
+    // image there, beyond its outline footprint: the feature reaches down to the triangles'
+    // own nearest radius.
+    {
+      double r_fold = 1e300;
+      for (std::size_t t : tris) r_fold = std::min(r_fold, distance_to_axis(mesh, mesh.triangles[t], frame));
+      double& r_lo = ft.radial_strip ? ft.other_lo : ft.strip_lo;
+      if (r_fold < r_lo - tol.contact_abs()) {
+        ft.note_fold = r_fold;
+        r_lo = std::max(0.0, r_fold <= tol.contact_abs() ? 0.0 : r_fold);
+      }
+    }
     // Angular coverage: the smallest arc over the master instance (all triangles when the
     // instances are not known).
     if (master_theta.empty())
@@ -404,8 +514,11 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     note << "footprint " << f << " (" << assembly.components[fp.component].name << ", C" << ft.order << "): "
          << to_string(ft.sweep) << " (area-weighted deviation from e_z " << dev_z << ", from the centre direction " << dev_c
          << ")";
+    if (ft.note_fold >= 0) note << ", its faces' image folds at r " << ft.note_fold << " below its outline";
+    if (group_fps.size() > 1) note << ", " << group_fps.size() << " footprints sharing its faces";
     ft.note = note.str();
     features.push_back(ft);
+    feature_footprints.push_back(group_fps);
   }
 
   // ---- columns to a fixpoint --------------------------------------------------------------------
@@ -969,7 +1082,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     col.id = static_cast<std::int32_t>(c);
     col.order = cb.order;
     col.sweep = cb.sweep;
-    for (auto fi : cb.features) col.footprints.push_back(features[fi].footprint);
+    for (auto fi : cb.features) col.footprints.insert(col.footprints.end(), feature_footprints[fi].begin(), feature_footprints[fi].end());
     col.note = cb.note;
     col.substrip_lines = cb.substrips;
     col.strip_lo = cb.strip_lo;

@@ -238,6 +238,15 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
         if (c.component == p.component && c.points.size() >= 2)
           lines.push_back({c.points, std::vector<std::int32_t>(c.points.size() - 1, c.face), false, p.component,
                            p.component, -1});
+      // The chains' closing segments on the axis (loops traced, but the component has cyclic or
+      // non-axisymmetric faces): without them a shaft with a keyway or a cross hole has no
+      // region but its footprints'.
+      for (std::size_t l = 0; l < p.loops.size() && l < p.segment_faces.size(); ++l)
+        for (std::size_t i = 0; i < p.loops[l].size() && i < p.segment_faces[l].size(); ++i) {
+          const Vec2 a = p.loops[l][i], b = p.loops[l][(i + 1) % p.loops[l].size()];
+          if (p.segment_faces[l][i] == -1 && a.x == 0 && b.x == 0 && a.y != b.y)
+            lines.push_back({{a, b}, {-1}, false, p.component, p.component, -1});
+        }
     }
   }
   for (std::size_t f = 0; f < out.footprints.size(); ++f)
