@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "models/fixtures.h"
 #include "support/decompose_run.h"
 
 using namespace symhex;
@@ -102,4 +103,23 @@ TEST_CASE("helical teeth are a residual cell with its fraction, straight teeth a
       CHECK(vf.cyclic == 0);
     }
   }
+}
+
+// A straight pattern on a coarse tessellation: 12 slots cut into a 97-facet rim (not C12 itself).
+// The angle of the upper half of the master instance against the lower half's drifted by 9.3 deg
+// (the slot walls' few large triangles weigh the two walls differently in each half) and the
+// column was called twisted; the walls' own twist rate dθ/dz is 0 on every facet of a wall
+// parallel to the axis. The helical teeth above stay twisted.
+TEST_CASE("a straight 12-slot rim on 97 facets is not twisted", "[decompose][teeth]") {
+  const auto f = models::make_rim_slots(12, 97, 4.0, 14.0);
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "rim"), {}, true, false);
+  const Emr& e = r.fine;
+  for (const auto& w : e.warnings) std::printf("  warning: %s\n", w.c_str());
+  bool twisted_warning = false;
+  for (const auto& w : e.warnings) twisted_warning = twisted_warning || w.find("twisted") != std::string::npos;
+  CHECK_FALSE(twisted_warning);
+  bool slots = false;
+  for (const auto& c : e.columns) slots = slots || (c.order == 12 && c.sweep == SweepKind::kAxial);
+  CHECK(slots);
+  CHECK(e.volume_fractions.residual == 0);
 }

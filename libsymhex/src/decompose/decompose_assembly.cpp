@@ -192,6 +192,37 @@ double deviation_from_best_radial(const TriangleMesh& mesh, const std::vector<st
   return dev / area;
 }
 
+/// The area-weighted mean twist rate dθ/dz (rad per model unit) of the master instance's facets
+/// (instance <= 0) that are not normal to e_z: θ's gradient on the facet along its direction
+/// nearest e_z. 0 on every facet of a wall parallel to the axis, whatever the tessellation.
+double master_twist_rate(const TriangleMesh& mesh, const std::vector<std::size_t>& tris, const ComponentSymmetry& cs,
+                         const CylindricalFrame& frame) {
+  double sum = 0, area = 0;
+  for (std::size_t t : tris) {
+    const std::int32_t f = cs.triangle_face[t];
+    if (f < 0 || f >= static_cast<std::int32_t>(cs.faces.size()) || cs.faces[f].instance > 0) continue;
+    const auto& T = mesh.triangles[t];
+    const Vec3 p0 = mesh.vertices[T[0]], e1 = mesh.vertices[T[1]] - p0, e2 = mesh.vertices[T[2]] - p0;
+    Vec3 n = cross(e1, e2);
+    const double A = 0.5 * norm(n);
+    if (!(A > 0)) continue;
+    n = n / (2 * A);
+    const double nz = dot(n, frame.e_z());
+    if (std::abs(nz) > 0.995) continue;  // a cap: no direction along z on it
+    double th[3];
+    for (int k = 0; k < 3; ++k) th[k] = frame.to_cylindrical(mesh.vertices[T[k]]).theta;
+    const double d1 = wrap_pi(th[1] - th[0]), d2 = wrap_pi(th[2] - th[0]);
+    // g = a e1 + b e2 with g·e1 = d1, g·e2 = d2.
+    const double g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2), det = g11 * g22 - g12 * g12;
+    if (!(det > 0)) continue;
+    const double a = (d1 * g22 - d2 * g12) / det, b = (d2 * g11 - d1 * g12) / det;
+    const Vec3 g = e1 * a + e2 * b, d = frame.e_z() - n * nz;  // d: e_z in the facet's plane, |d|² = 1 - nz²
+    sum += A * dot(g, d) / (1 - nz * nz);
+    area += A;
+  }
+  return area > 0 ? sum / area : 0;
+}
+
 /// The smallest arc [lo, lo + width] holding every angle (radians).
 std::pair<double, double> covering_arc(std::vector<double> th) {
   if (th.empty()) return {0, kTwoPi};
@@ -493,6 +524,17 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
       r_mean /= std::max(wsum, 1e-300);
       if ((c0 != 0 || s0 != 0) && (c1 != 0 || s1 != 0)) {
         ft.drift_rad = std::abs(wrap_pi(std::atan2(s1, c1) - std::atan2(s0, c0)));
+        if (ft.sweep == SweepKind::kAxial && ft.order >= 2) {
+          // Axial patterns: the walls' own twist rate dθ/dz over the feature's length (master_twist_rate).
+          // The mean angle of the upper half against the lower half's is the tessellation's as
+          // much as the feature's: a straight slot's walls on a 97-facet rim, split into a few
+          // large triangles each, weigh the two walls differently in each half (drift 9.3 deg
+          // on a 30 deg instance); a wall parallel to the axis has dθ/dz = 0 on every facet.
+          // Order 1 keeps the halves' drift for now: kurbelwelle's pins (straight, drift 6.5
+          // deg by the halves) would become sector cells that the column mesher has not met.
+          const double rate = master_twist_rate(mesh, tris, cs, frame);
+          ft.drift_rad = std::abs(rate) * std::max(0.0, ft.other_hi - ft.other_lo);
+        }
         ft.twisted = ft.drift_rad > 0.05 * std::max(ft.theta_width, 1e-6) && ft.drift_rad * r_mean > tol.contact_abs();
       }
     }
