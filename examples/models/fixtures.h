@@ -96,3 +96,29 @@ Fixture make_plain_ring(int segments, double r_in = 20, double r_out = 40, doubl
 Fixture make_off_axis_box();
 
 }  // namespace symhex::models
+
+namespace symhex::models {
+
+/// Dimensions of the toothed disc (a spur-gear-like part), model units.
+struct ToothedDiscParams {
+  double bore_radius = 5;
+  double hub_radius = 18;
+  double root_radius = 20;   ///< the teeth are cut into the rim down to this radius
+  double tip_radius = 24;
+  double thickness = 6;      ///< the disc and its teeth: z in [0, thickness]
+  double hub_height = 12;    ///< the hub: z in [thickness, hub_height] (equal: no hub)
+  double root_share = 0.5;   ///< share of a tooth period spent on the root circle
+  double tip_share = 0.25;   ///< share of a tooth period on the tip (flat land)
+  int root_facets = 0;       ///< facets per root arc; 0: about segments / n_teeth
+};
+
+/// A disc with n straight teeth cut into its rim (trapezoids between root_radius and
+/// tip_radius), a bore and a hub on one side: two stacked extrusion layers, no boolean. The
+/// bore and the hub are `segments`-gons; each root arc has p.root_facets facets. The disc's
+/// flat faces (its star-shaped outline touches them) are cyclic: the meridian arrangement must
+/// close the hub and the disc with the teeth's envelope (with the default hub of radius 18, the
+/// classification makes the flat face between the hub and the teeth cyclic, as it does the
+/// mcad spur gear's rim face). Order n. Faceted volume closed form.
+Fixture make_toothed_disc(int n_teeth, int segments, const ToothedDiscParams& p = {});
+
+}  // namespace symhex::models

@@ -216,7 +216,7 @@ TEST_CASE("kurbelwelle crankshaft: the sliver revolve cell is residual, warned a
 }
 
 // mcad_spur_gear (30 straight teeth, 6 lightening holes): two axial sector columns, the holes'
-// C6 (r 9.5-18.6, z 0-6, the web) and the teeth's C30 (r 23.1-26.7, z 0-10), nothing residual.
+// C6 (r 9-19.1, z 0-6, the web with its holes) and the teeth's C30 (r 22.1-26.7, z 0-10), nothing residual.
 // (symhex mesh leaves both out for now: the holes' loops touch the master sector's boundary, the
 // teeth reach the free tip circle: the known gap of free linking sides with walls.)
 TEST_CASE("mcad spur gear: a C6 column for the holes and a C30 column for the straight teeth", "[decompose][real]") {
@@ -232,7 +232,10 @@ TEST_CASE("mcad spur gear: a C6 column for the holes and a C30 column for the st
   CHECK(orders == std::vector<int>{6, 30});
   for (const auto& c : r.emr.columns)
     if (c.order == 30) {
-      CHECK(c.strip_lo == Approx(23.1).margin(0.5));
+      // From the teeth's root (r 23.1) down into the rim's revolve region (22.15 since the rim is
+      // a region of the meridian arrangement, session 7; 23.1 before, when it was none).
+      CHECK(c.strip_lo >= 22.0);
+      CHECK(c.strip_lo <= 23.2);
       CHECK(c.strip_hi == Approx(26.67).margin(0.1));
     }
   CHECK(count_kind(r.emr, CellKind::kSector) == 2);

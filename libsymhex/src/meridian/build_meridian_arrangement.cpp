@@ -221,10 +221,21 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
       auto fps = options.footprint_method == FootprintMethod::kJoin
                      ? detail::compute_footprints_by_join(mesh, static_cast<std::int32_t>(c), frame, inputs[c], tol)
                      : detail::compute_footprints(mesh, static_cast<std::int32_t>(c), frame, inputs[c], tol);
+      // Cyclic faces on a surface of revolution (a gear's web and rim faces) close the
+      // component's material region with the footprints: their images outside the footprints.
+      const auto envelope = options.envelope_chains
+                                ? detail::extract_envelope_chains(mesh, static_cast<std::int32_t>(c), frame, inputs[c],
+                                                                  fps, chains, tol, options.simplify_factor)
+                                : std::vector<ProfileChain>{};
+      out.chains.insert(out.chains.end(), envelope.begin(), envelope.end());
       out.footprints.insert(out.footprints.end(), fps.begin(), fps.end());
     }
   }
-  out.interfaces = detail::find_axisymmetric_interfaces(out.profiles, out.chains, names, tol, &out.near_contacts);
+  std::vector<ProfileChain> revolution_chains;
+  for (const auto& c : out.chains)
+    if (!c.envelope) revolution_chains.push_back(c);
+  out.interfaces =
+      detail::find_axisymmetric_interfaces(out.profiles, revolution_chains, names, tol, &out.near_contacts);
 
   // Snap coinciding pieces (profiles, chains of incomplete profiles, footprints), then check
   // that no two components overlap by more than the tolerance.

@@ -15,6 +15,18 @@ std::vector<ProfileChain> extract_profile_chains(const TriangleMesh& mesh, std::
                                                  const MeridianComponentInput& input,
                                                  const Tolerance& tolerance, double simplify_factor);
 
+/// Chains of the footprint faces (cyclic, non-axisymmetric) whose (r, z) image is a curve
+/// (they lie on a surface of revolution: a gear's flat web and rim faces, whose outline runs
+/// round the teeth), cut to the parts that are neither inside or along one of the component's
+/// `footprints` nor along one of its `chains` (within the contact tolerance); oriented with
+/// the material on their left, marked `envelope`. With them the component's revolved profile,
+/// closed by its footprints, bounds a region (DESIGN.md §3).
+std::vector<ProfileChain> extract_envelope_chains(const TriangleMesh& mesh, std::int32_t component,
+                                                  const CylindricalFrame& frame, const MeridianComponentInput& input,
+                                                  const std::vector<Footprint>& footprints,
+                                                  const std::vector<ProfileChain>& chains, const Tolerance& tolerance,
+                                                  double simplify_factor);
+
 /// Joins a component's chains into closed loops (outer CCW, holes CW), closing on r = 0.
 ComponentProfile assemble_component_profile(const std::vector<ProfileChain>& chains, std::int32_t component,
                                             bool all_faces_revolution, const Tolerance& tolerance);

@@ -56,6 +56,11 @@ struct MeridianOptions {
   double simplify_factor = 1.0;      ///< chains are simplified within factor · local tolerance
   bool compute_footprints = true;    ///< union of the (r, z) images of footprint faces
   FootprintMethod footprint_method = FootprintMethod::kOutline;
+  /// Cyclic and non-axisymmetric faces lying on a surface of revolution (their (r, z) image is
+  /// a curve) give envelope chains where they are outside the footprints (ProfileChain::envelope),
+  /// so the material they bound makes regions. Off: the behaviour before session 7 (a gear whose
+  /// flat faces touch its teeth has no region but its footprints'); for tests.
+  bool envelope_chains = true;
 };
 
 /// The (r, z) image of one face of revolution, ordered from one boundary circle to the other.
@@ -70,6 +75,11 @@ struct ProfileChain {
   /// A closed face whose meridian is a closed curve away from the axis (a torus): not
   /// represented yet (no points); its component's profile is reported incomplete.
   bool closed_meridian = false;
+  /// The part outside the footprints of a cyclic or non-axisymmetric face lying on a surface
+  /// of revolution (its image is a curve, not an area): it closes the component's material
+  /// region with the footprints, and takes no part in the profile loops or the axisymmetric
+  /// interfaces (its contacts are the 3D interface stage's).
+  bool envelope = false;
 };
 
 /// Corner types of a profile vertex by its interior angle α (material side), as in

@@ -1,0 +1,100 @@
+// Gears whose faces of revolution are interrupted by their teeth: the hub, the bore, the web and
+// the rim are material regions of the meridian arrangement (closed by the teeth's envelope), so
+// every cell's volume is its own material's, not a neighbour's flux.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "models/fixtures.h"
+#include "support/decompose_run.h"
+#include "support/test_support.h"
+
+using namespace symhex;
+
+namespace {
+
+/// Each cell's volume is positive and the component's cells add up to its volume within 1e-4.
+void check_cell_volumes(const test::DecomposeRun& r, const Emr& e) {
+  const double volume = r.assembly.components[0].mesh.volume();
+  double sum = 0;
+  for (const auto& c : e.cells) {
+    INFO("cell " << c.id << " " << cell_kind_name(c.kind) << " order " << c.order << ": volume " << c.volume
+                 << ", revolved " << c.revolved_volume);
+    CHECK(c.volume > 0);
+    sum += c.volume;
+  }
+  CHECK(sum == Approx(volume).epsilon(1e-4));
+}
+
+int count_kind(const Emr& e, CellKind k) {
+  int n = 0;
+  for (const auto& c : e.cells) n += c.kind == k ? 1 : 0;
+  return n;
+}
+
+/// The share of the volume in revolve cells (and the coarse intent's transition cells, which
+/// take revolve cells' place next to a column).
+double revolve_share(const test::DecomposeRun& r, const Emr& e) {
+  double v = 0;
+  for (const auto& c : e.cells)
+    if (c.kind == CellKind::kRevolve || c.kind == CellKind::kTransition) v += c.volume;
+  return v / r.assembly.components[0].mesh.volume();
+}
+
+}  // namespace
+
+/// The teeth's column: C12, axial, from about the root (its strip may reach into the flat ring
+/// between the hub and the root) to the tip.
+bool has_teeth_column(const Emr& e) {
+  for (const auto& col : e.columns)
+    if (col.order == 12 && col.sweep == SweepKind::kAxial && col.strip_lo >= 18 && col.strip_lo <= 20.05 &&
+        col.strip_hi == Approx(24).margin(0.05))
+      return true;
+  return false;
+}
+
+// Before the envelope chains, the disc's flat face between the hub and the teeth (cyclic: the
+// teeth's star outline is one of its loops) gave no chain: the arrangement held only the teeth's
+// footprint, the bore's and hub's triangles fell outside every cell, and their flux went to the
+// teeth's cell (tests/meridian/test_material_regions.cpp shows the arrangement without them).
+TEST_CASE("toothed disc: the hub, the bore and the disc are revolve cells and every cell volume is positive", "[decompose][gear]") {
+  const models::Fixture f = models::make_toothed_disc(12, 48);
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, true);
+  REQUIRE(f.mesh.volume() == Approx(f.faceted_volume).epsilon(1e-9));
+  for (const Emr* e : {&r.fine, &r.coarse}) {
+    INFO((e == &r.fine ? "fine" : "coarse"));
+    check_cell_volumes(r, *e);
+    CHECK(count_kind(*e, CellKind::kRevolve) >= 1);
+    CHECK(has_teeth_column(*e));
+    // The hub and disc r 5-20 are revolved: (π(20² - 5²) · 6 + π(18² - 5²) · 6) / volume = 0.86,
+    // less the flat ring the teeth's column takes.
+    CHECK(revolve_share(r, *e) > 0.8);
+  }
+}
+
+// The teeth's column is a sector cell once the twist measure leaves out the z = const caps (the
+// flat ring face belongs to the teeth's group, and its triangulation's angular spread read as a
+// 1.24 deg twist); that change to decompose_assembly.cpp is another engineer's, not yet committed.
+TEST_CASE("toothed disc: the teeth are a C12 sector cell, nothing residual", "[decompose][gear][!mayfail]") {
+  const models::Fixture f = models::make_toothed_disc(12, 48);
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, false);
+  CHECK(count_kind(r.fine, CellKind::kResidual) == 0);
+  CHECK(count_kind(r.fine, CellKind::kSector) == 1);
+}
+
+TEST_CASE("mcad spur gear: its cells add up to its volume within 1e-4 and every cell volume is positive", "[decompose][gear][real]") {
+  const test::DecomposeRun r =
+      test::run_decompose_file(test::shared_data("mcad_spur_gear/spur_gear.stl").string(), {}, true, true);
+  for (const Emr* e : {&r.fine, &r.coarse}) {
+    INFO((e == &r.fine ? "fine" : "coarse"));
+    for (const auto& c : e->cells)
+      std::printf("spur gear %s: cell %d %s C%d volume %.2f revolved %.2f\n", e == &r.fine ? "fine" : "coarse", c.id,
+                  cell_kind_name(c.kind), c.order, c.volume, c.revolved_volume);
+    check_cell_volumes(r, *e);
+    CHECK(count_kind(*e, CellKind::kRevolve) >= 1);
+    CHECK(count_kind(*e, CellKind::kResidual) == 0);
+    // Hub, bore, web and rim outside the holes' and teeth's zones: about half of the gear.
+    CHECK(revolve_share(r, *e) > 0.4);
+  }
+}
