@@ -73,10 +73,10 @@ TEST_CASE("toothed disc: the hub, the bore and the disc are revolve cells and ev
   }
 }
 
-// The teeth's column is a sector cell once the twist measure leaves out the z = const caps (the
-// flat ring face belongs to the teeth's group, and its triangulation's angular spread read as a
-// 1.24 deg twist); that change to decompose_assembly.cpp is another engineer's, not yet committed.
-TEST_CASE("toothed disc: the teeth are a C12 sector cell, nothing residual", "[decompose][gear][!mayfail]") {
+// The teeth's column is a sector cell: its walls are parallel to the axis (since ae25c1b the twist
+// is the walls' own dθ/dz; before, the flat ring face of the teeth's group, fanned differently
+// round the turn, read as a 1.24 deg drift of the upper half against the lower one).
+TEST_CASE("toothed disc: the teeth are a C12 sector cell, nothing residual", "[decompose][gear]") {
   const models::Fixture f = models::make_toothed_disc(12, 48);
   const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, false);
   CHECK(count_kind(r.fine, CellKind::kResidual) == 0);
