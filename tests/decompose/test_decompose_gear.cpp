@@ -3,6 +3,7 @@
 // every cell's volume is its own material's, not a neighbour's flux.
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -97,4 +98,43 @@ TEST_CASE("mcad spur gear: its cells add up to its volume within 1e-4 and every 
     // Hub, bore, web and rim outside the holes' and teeth's zones: about half of the gear.
     CHECK(revolve_share(r, *e) > 0.4);
   }
+}
+
+// How far symhex mesh gets on the spur gear: the revolve cell (hub, bore, web rings, rim) and the
+// C6 holes' column mesh (before the envelope chains the C6 column was left out, "a feature loop
+// touches the boundary of the master sector's cross-section", and 900 hexes were all there was);
+// the C30 teeth are left out and named (their walls reach the free tip circle: free linking
+// sides with walls, docs/emr.md).
+TEST_CASE("mcad spur gear: symhex mesh meshes the hub, web and rim and the C6 column, the C30 teeth left out and named", "[decompose][gear][real][cli]") {
+  using Json = nlohmann::json;
+  const auto out = test::fresh_dir("mesh_spur_gear") / "out";
+  const auto r = test::run_symhex(
+      {"mesh", test::shared_data("mcad_spur_gear/spur_gear.stl").string(), "--quiet", "--out", out.string()});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const Json rep = Json::parse(test::read_text(out / "report.json"));
+  const Json& check = rep["check"];
+  std::printf("spur gear mesh: %d hexes, min SJ %.3f, %.1f %% >= 0.5, volume %.4f\n", check["hexahedra"].get<int>(),
+              check["min_scaled_jacobian"].get<double>(), 100 * check["share_scaled_jacobian_ge_0_5"].get<double>(),
+              check["volume_deviation_rel"].get<double>());
+  CHECK(check["hexahedra"].get<int>() >= 5000);
+  CHECK(check["inverted"].get<int>() == 0);
+  CHECK(check["duplicate_nodes"].get<int>() == 0);
+  CHECK(check["overused_faces"].get<int>() == 0);
+  CHECK(check["open_boundary_edges"].get<int>() == 0);
+  CHECK(check["min_scaled_jacobian"].get<double>() > 0.3);
+  CHECK(check["share_scaled_jacobian_ge_0_5"].get<double>() >= 0.95);
+  // Left out: exactly the C30 sector cell; the mesh holds the other cells' volume (1 %).
+  REQUIRE(rep["mesh"]["unmeshed_cells"].size() == 1);
+  const int left_out = rep["mesh"]["unmeshed_cells"][0].get<int>();
+  double meshed = 0;
+  for (const auto& c : rep["cells"]) {
+    if (c["id"].get<int>() == left_out) {
+      CHECK(c["kind"] == "sector");
+      CHECK(c["order"].get<int>() == 30);
+    } else {
+      meshed += c["volume"].get<double>();
+    }
+  }
+  CHECK(rep["mesh"]["volume"].get<double>() == Approx(meshed).epsilon(0.01));
 }
