@@ -8,6 +8,8 @@
 
 #include "models/models.h"
 #include "support/decompose_run.h"
+#include "symhex/check/check_hex_mesh.h"
+#include "symhex/sweep/mesh_emr.h"
 
 using namespace symhex;
 
@@ -81,6 +83,54 @@ TEST_CASE("shafts: a keyway is an order-1 axial column at the surface above the 
   CHECK(count_kind(e, CellKind::kCore) == 1);
   CHECK(e.core_radius_abs > 0);
   check_accounted(shaft, e);
+}
+
+// The keyway shaft meshes (measured: 9,512 hexes, min SJ 0.438, 98.8 % >= 0.5, volume -0.87 %,
+// M = 28 for its group of the core, the revolve cell and the C1 column), and mesh_emr meshes the
+// angle list the decomposition proposed: one M_g rule (angular_division_unit, emr.h).
+TEST_CASE("shafts: the keyway shaft meshes complete and clean on the proposed angle list", "[decompose][shaft][mesh]") {
+  const TriangleMesh shaft = models::subtract(make_shaft(), models::make_box({8, -1.5, 30}, {11, 1.5, 70}));
+  const auto r = test::run_decompose(test::make_single_assembly(shaft, "keyed_shaft"), {}, true, false);
+  const EmrMeshResult m = mesh_emr(r.assembly, r.fine, {});
+  std::string warnings;
+  for (const auto& w : m.warnings) warnings += w + "\n";
+  INFO(warnings);
+  CHECK(m.unmeshed_cells.empty());
+  REQUIRE(m.group_divisions.size() == r.fine.groups.size());
+  for (std::size_t g = 0; g < r.fine.groups.size(); ++g) {
+    CHECK(r.fine.groups[g].divisions % angular_division_unit(r.fine.groups[g]) == 0);
+    CHECK(m.group_divisions[g] == r.fine.groups[g].divisions);
+  }
+  const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
+  std::printf("keyway shaft mesh: %zu hexes, min SJ %.3f, %.1f %% >= 0.5, volume %+.3f %%\n", m.mesh.hexes.size(),
+              c.check.min_scaled_jacobian, 100 * c.check.share_scaled_jacobian_ge_0_5, 100 * c.against.volume_deviation_rel);
+  CHECK(c.check.inverted == 0);
+  CHECK(c.check.duplicate_nodes == 0);
+  CHECK(c.check.open_boundary_edges == 0);
+  CHECK(c.check.min_scaled_jacobian >= 0.3);
+  CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
+  CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
+}
+
+// DESIGN.md §2's M_g = k · lcm(orders) (× 2 reflected, × 4 with a core), read as the least unit
+// meeting both needs: lcm(L · 2, 4). engine5's C20 group with a core: 20, so its proposed 60
+// divisions are meshed as they are (mesh_emr's own L × 4 = 80 used to replace them).
+TEST_CASE("angular groups: one M_g unit for decompose and mesh_emr", "[decompose][groups]") {
+  auto unit = [](int lcm, int multiplier) {
+    AngularGroup g;
+    g.lcm = lcm;
+    g.multiplier = multiplier;
+    return angular_division_unit(g);
+  };
+  CHECK(unit(1, 1) == 1);
+  CHECK(unit(20, 1) == 20);
+  CHECK(unit(20, 4) == 20);  // core: 4 | 20
+  CHECK(unit(10, 4) == 20);
+  CHECK(unit(1, 4) == 4);
+  CHECK(unit(6, 2) == 12);   // reflected: each half sector whole divisions
+  CHECK(unit(10, 8) == 20);  // reflected and core
+  CHECK(unit(5, 8) == 20);
+  CHECK(unit(12, 1) == 12);
 }
 
 // The cross hole: a radial hole of radius 2 through the shaft at z = 50 (along x): two openings

@@ -39,6 +39,12 @@ const char* cell_kind_name(CellKind kind) {
   return "?";
 }
 
+std::int32_t angular_division_unit(const AngularGroup& group) {
+  const std::int32_t m = std::max(1, group.multiplier), lcm = std::max(1, group.lcm);
+  const bool core = m % 4 == 0, reflected = (core ? m / 4 : m) % 2 == 0;
+  return std::lcm(lcm * (reflected ? 2 : 1), core ? 4 : 1);
+}
+
 namespace {
 
 constexpr double kTwoPi = 2 * M_PI;
@@ -1264,7 +1270,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     for (auto o : ag.orders) ag.lcm = std::lcm(ag.lcm, o);
     ag.multiplier = (reflected ? 2 : 1) * (core ? 4 : 1);
     const int base = std::max(8, 4 * static_cast<int>(std::ceil(kTwoPi * r_max / H / 4.0)));
-    const int unit = std::lcm(ag.lcm, ag.multiplier);
+    const int unit = angular_division_unit(ag);
     const int k = std::max(1, static_cast<int>(std::ceil(static_cast<double>(base) / unit)));
     ag.divisions = k * unit;
     if (ag.divisions > options.max_lcm_ratio * base && ag.lcm > 1) {

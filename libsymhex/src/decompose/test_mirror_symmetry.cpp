@@ -140,9 +140,9 @@ void reflect_symmetric_columns(const Assembly& assembly, const CylindricalFrame&
           }
         continue;
       }
-      const int unit_old = std::lcm(std::max(1, ag.lcm), std::max(1, ag.multiplier));
+      const int unit_old = angular_division_unit(ag);
       ag.multiplier *= 2;
-      const int unit = std::lcm(std::lcm(unit_old, unit_extra[gi]), std::lcm(std::max(1, ag.lcm), ag.multiplier));
+      const int unit = std::lcm(std::lcm(unit_old, unit_extra[gi]), angular_division_unit(ag));
       const int m_old = std::max(ag.divisions, unit);
       ag.divisions = (m_old + unit - 1) / unit * unit;
     }

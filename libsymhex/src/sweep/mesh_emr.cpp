@@ -238,7 +238,7 @@ static EmrMeshResult mesh_emr_once(const Assembly& assembly, const Emr& emr, con
     throw GeometryError("--require-complete: " + res.warnings.front() +
                         (res.unmeshed_cells.size() > 1 ? " (and " + std::to_string(res.unmeshed_cells.size() - 1) + " more)" : ""));
 
-  // Angular groups: M_g = k · lcm · multiplier (× 4 with a core), k from H at the group's
+  // Angular groups: M_g = k · angular_division_unit (emr.h; × 4 with a core), k from H at the group's
   // largest radius; the EMR's proposal is kept when it was made for this size and divides.
   const std::size_t ng = emr.groups.size();
   std::vector<GroupList> lists(std::max<std::size_t>(ng, 1));
@@ -260,7 +260,7 @@ static EmrMeshResult mesh_emr_once(const Assembly& assembly, const Emr& emr, con
     }
     for (std::size_t gi = 0; gi < lists.size(); ++gi) {
       const AngularGroup* grp = gi < ng ? &emr.groups[gi] : nullptr;
-      int base = grp ? std::max(1, grp->lcm) * std::max(1, grp->multiplier) : 4;
+      int base = grp ? angular_division_unit(*grp) : 4;
       if (has_core[gi]) base = lcm_int(base, 4);
       const int k = std::max(1, static_cast<int>(std::ceil(kTwoPi * r_max[gi] / H / base - 1e-9)));
       int M = k * base;

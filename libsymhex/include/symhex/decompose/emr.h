@@ -165,9 +165,16 @@ struct AngularGroup {
   std::vector<std::int32_t> orders;    ///< distinct column orders in the group (ascending)
   std::int32_t lcm = 1;                ///< lcm of the orders (1 when none)
   std::int32_t multiplier = 1;         ///< ×2 where a sector is reflected, ×4 where a core is present
-  std::int32_t divisions = 0;          ///< M_g = k · lcm · multiplier, k from the target size
+  std::int32_t divisions = 0;          ///< M_g = k · angular_division_unit(group), k from the target size
   double phase_rad = 0;
 };
+
+/// The unit every M_g of `group` is a multiple of, the one rule decompose and mesh_emr share:
+/// lcm(orders) × 2 when a sector is reflected (each sector's half carries whole divisions),
+/// made a multiple of 4 when a core is present (its O-grid rim has four sides): lcm(L·2, 4),
+/// not L·2·4 (a C20 group with a core needs 20 | M and 4 | M: 60 divisions do, 80 are not needed).
+/// `multiplier` is read as 2 (reflected), 4 (core) or 8 (both).
+std::int32_t angular_division_unit(const AngularGroup& group);
 
 /// A transition band of the coarse intent (DESIGN.md §2 Transitions): a four-sided region
 /// across which the circumferential divisions step from `fine_divisions` (on the side
