@@ -11,7 +11,9 @@
 // Usage: bench_interfaces [--quick | --profile lugs_1e4|lugs_5e4|lugs_2e5|engine5 [nef]]   (--quick: the 1e4
 // case and engine5 only; --profile: the stage of one case in this process, for perf: the predicate path, or
 // with `nef` the default method, predicates + Nef; --dump CASE [nef]: every field of the result, %.17g, for
-// comparing two builds; `whole` after CASE: use_zone_symmetry and merge_coplanar_facets false, session 5's algorithm)
+// comparing two builds; `whole` after CASE: use_zone_symmetry, merge_coplanar_facets and clip_zone_submesh false,
+// session 5's algorithm; `wholeclip`: clip_zone_submesh false only, each side's whole mesh clipped to the Nef zone;
+// --dump prints `clip_fallbacks i j n` per Nef interface: sides whose local clip fell back to the whole mesh)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
@@ -184,13 +186,18 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
   row("stage_predicates", timed_stage(po, false),
       "find_interfaces, predicate path only (zone symmetry on, the default options otherwise)");
   row("stage_nef", timed_stage(InterfaceOptions{}, true), "find_interfaces, predicates + Nef on the master sector zone");
+  InterfaceOptions whole_clip;
+  whole_clip.clip_zone_submesh = false;
+  row("stage_nef_whole_clip", timed_stage(whole_clip, false),
+      "find_interfaces, predicates + Nef, clip_zone_submesh = false (both whole meshes clipped to the zone, session 6)");
   InterfaceOptions whole;
   whole.use_zone_symmetry = false;
   row("stage_nef_whole_turn", timed_stage(whole, false),
       "find_interfaces, predicates + Nef, use_zone_symmetry = false (the pair test on the whole turn)");
   whole.merge_coplanar_facets = false;
+  whole.clip_zone_submesh = false;
   row("stage_nef_session5", timed_stage(whole, false),
-      "find_interfaces, predicates + Nef, zone symmetry and coplanar merge off (session 5's algorithm)");
+      "find_interfaces, predicates + Nef, zone symmetry, coplanar merge and local clip off (session 5's algorithm)");
   row("corefine", in_child([&] {
         Mesh ma, mb;
         double area = 0;
@@ -218,10 +225,11 @@ int main(int argc, char** argv) {
   if (argc > 2 && (std::string(argv[1]) == "--profile" || std::string(argv[1]) == "--dump")) {
     const bool dump = std::string(argv[1]) == "--dump";
     const std::string c = argv[2];
-    bool nef = false, whole = false;
+    bool nef = false, whole = false, whole_clip = false;
     for (int k = 3; k < argc; ++k) {
       nef = nef || std::string(argv[k]) == "nef";
       whole = whole || std::string(argv[k]) == "whole";
+      whole_clip = whole_clip || std::string(argv[k]) == "wholeclip";
     }
     const auto comps = c == "engine5"    ? m::build_example("engine5.obj")
                        : c == "lugs_2e5" ? lug_contact(720, 92)
@@ -235,6 +243,7 @@ int main(int argc, char** argv) {
     po.method = nef ? InterfaceMethod::kNef : InterfaceMethod::kPredicates;
     po.use_zone_symmetry = !whole;
     po.merge_coplanar_facets = !whole;
+    po.clip_zone_submesh = !whole && !whole_clip;
     const double c0 = cpu_now();
     InterfaceResult r = find_interfaces(a, cls, arr, po);
     double area = 0;
@@ -247,6 +256,10 @@ int main(int argc, char** argv) {
       complete_contact_pieces(a, cls, r);
       for (const auto& i : r.interfaces)
         if (i.window_order > 0) std::printf("window %d %d order %d\n", i.components[0], i.components[1], i.window_order);
+      // Sides whose Nef zone was clipped whole (the local clip failed a check); absent in older builds.
+      for (const auto& i : r.interfaces)
+        if (i.area_nef >= 0)
+          std::printf("clip_fallbacks %d %d %d\n", i.components[0], i.components[1], i.nef_clip_fallbacks);
       std::printf("tolerance %.17g contact_triangles %lld\n", r.contact_tolerance_abs,
                   static_cast<long long>(r.contact_triangles));
       for (const auto& i : r.interfaces) {

@@ -265,15 +265,16 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
 
   // ---- interpenetration: every pair whose boxes meet, whatever the zones ----
   // Facet angles and sagittas, measured for a component when it is first needed.
-  std::vector<detail::FacetCurvature> curvature_of(nc);
-  auto curvature = [&](std::size_t c) -> const detail::FacetCurvature& {
-    if (curvature_of[c].angle_rad.size() != assembly.components[c].mesh.triangles.size())
-      curvature_of[c] = detail::measure_facet_curvature(assembly.components[c].mesh, options.max_normal_tolerance_rad);
+  // Per triangle on first request (the zone and crossing triangles only).
+  std::vector<detail::FacetCurvatureCache> curvature_of(nc);
+  auto curvature = [&](std::size_t c) -> detail::FacetCurvatureCache& {
+    if (curvature_of[c].empty())
+      curvature_of[c] = detail::FacetCurvatureCache(assembly.components[c].mesh, options.max_normal_tolerance_rad);
     return curvature_of[c];
   };
   auto sagitta = [&](std::size_t c, std::int32_t t) {
     const double axial = ext[c].r_max[t] * (1 - std::cos(std::min(ext[c].span[t], M_PI / 2) / 2));
-    return std::max(axial, curvature(c).sagitta_abs[t]);
+    return std::max(axial, curvature(c).sagitta_abs(t));
   };
   // Face orders (face_order), memoised per component, and the order every face of a set of
   // triangles is invariant under (gcd_orders: 0 all axisymmetric, 1 none).
@@ -438,6 +439,7 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
     n_lo = frame.e_y() * std::cos(lo) - frame.e_x() * std::sin(lo);
     n_hi = frame.e_y() * std::cos(lo + width) - frame.e_x() * std::sin(lo + width);
   };
+  std::vector<int> closed_of(nc, -1);  // has_closed_edges per component, when first needed
   for (std::size_t zi = 0; zi < zones.size(); ++zi) {
     const Zone& z = zones[zi];
     const auto t_pred = std::chrono::steady_clock::now();
@@ -452,8 +454,8 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
         side[s].triangles.push_back(static_cast<std::int32_t>(t));
         side[s].span_rad.push_back(std::min(e.span[t], M_PI));
         side[s].r_max.push_back(e.r_max[t]);
-        side[s].facet_rad.push_back(curvature(comp[s]).angle_rad[t]);
-        side[s].facet_sagitta.push_back(curvature(comp[s]).sagitta_abs[t]);
+        side[s].facet_rad.push_back(curvature(comp[s]).angle_rad(static_cast<std::int32_t>(t)));
+        side[s].facet_sagitta.push_back(curvature(comp[s]).sagitta_abs(static_cast<std::int32_t>(t)));
         // (left out: triangles spanning a quarter turn or more, e.g. one whose projection holds
         // the axis; their axial sagitta r (1 − cos 45°) would make the margin a large part of the
         // turn, and a contact deviating that far is not one. An assumption: see docs/interfaces.md)
@@ -789,6 +791,11 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
       nz.e_y = frame.e_y();
       nz.e_z = frame.e_z();
       nz.merge_coplanar = options.merge_coplanar_facets;
+      nz.clip_submesh = options.clip_zone_submesh;
+      for (int s = 0; s < 2; ++s)
+        if (closed_of[comp[s]] < 0) closed_of[comp[s]] = detail::has_closed_edges(assembly.components[comp[s]].mesh) ? 1 : 0;
+      nz.a_closed = closed_of[comp[0]];
+      nz.b_closed = closed_of[comp[1]];
       nz.theta0 = in.theta0_rad;
       nz.alpha = sector_order > 1 ? period : 2 * M_PI;
       const double margin = 2 * tol;
@@ -838,6 +845,7 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
         const detail::NefContact nef = detail::compute_nef_contact(nz);
         in.nef_seconds = nef.seconds;
         in.nef_facets = nef.input_facets;
+        in.nef_clip_fallbacks = nef.clip_fallbacks;
         result.seconds_nef += nef.seconds;
         if (nef.ok) {
           in.area_nef = nef.area * sector_order;
@@ -928,7 +936,7 @@ void complete_contact_pieces(const Assembly& assembly, const ClassifyResult& cla
   const CylindricalFrame frame(classification.axis);
   const std::size_t nc = assembly.components.size();
   std::vector<TriangleExtents> ext(nc);
-  std::vector<detail::FacetCurvature> curvature(nc);
+  std::vector<detail::FacetCurvatureCache> curvature(nc);
   std::vector<char> prepared(nc, 0);
   detail::PredicateParams params;
   params.contact_abs = tol;
@@ -945,7 +953,7 @@ void complete_contact_pieces(const Assembly& assembly, const ClassifyResult& cla
       const int c = in.components[s];
       if (!prepared[c]) {
         ext[c] = compute_extents(assembly.components[c].mesh, frame);
-        curvature[c] = detail::measure_facet_curvature(assembly.components[c].mesh, options.max_normal_tolerance_rad);
+        curvature[c] = detail::FacetCurvatureCache(assembly.components[c].mesh, options.max_normal_tolerance_rad);
         prepared[c] = 1;
       }
       const TriangleExtents& e = ext[c];
@@ -955,8 +963,8 @@ void complete_contact_pieces(const Assembly& assembly, const ClassifyResult& cla
         side[s].triangles.push_back(static_cast<std::int32_t>(t));
         side[s].span_rad.push_back(std::min(e.span[t], M_PI));
         side[s].r_max.push_back(e.r_max[t]);
-        side[s].facet_rad.push_back(curvature[c].angle_rad[t]);
-        side[s].facet_sagitta.push_back(curvature[c].sagitta_abs[t]);
+        side[s].facet_rad.push_back(curvature[c].angle_rad(static_cast<std::int32_t>(t)));
+        side[s].facet_sagitta.push_back(curvature[c].sagitta_abs(static_cast<std::int32_t>(t)));
       }
     }
     const auto& ca = classification.components[in.components[0]];

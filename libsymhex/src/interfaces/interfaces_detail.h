@@ -32,6 +32,31 @@ struct FacetCurvature {
 };
 FacetCurvature measure_facet_curvature(const TriangleMesh& mesh, double sharp_rad);
 
+/// The values of measure_facet_curvature, measured per triangle on first request and kept (the
+/// stage needs the zone and crossing triangles only). Holds a pointer to the mesh.
+class FacetCurvatureCache {
+ public:
+  FacetCurvatureCache() = default;
+  FacetCurvatureCache(const TriangleMesh& mesh, double sharp_rad);
+  bool empty() const { return mesh_ == nullptr; }
+  double angle_rad(std::int32_t t) {
+    if (!known_[t]) measure(t);
+    return angle_[t];
+  }
+  double sagitta_abs(std::int32_t t) {
+    if (!known_[t]) measure(t);
+    return sagitta_[t];
+  }
+
+ private:
+  void measure(std::int32_t t);
+  const TriangleMesh* mesh_ = nullptr;
+  double sharp_rad_ = 0;
+  std::vector<std::uint32_t> start_, star_;  ///< vertex -> triangles (CSR)
+  std::vector<double> angle_, sagitta_;
+  std::vector<char> known_;
+};
+
 struct PredicateParams {
   double contact_abs = 0;   ///< contact tolerance (gap or overlap depth)
   double min_normal_rad = 2e-3, max_normal_rad = 0.35;
@@ -112,6 +137,11 @@ struct NefZone {
   std::vector<std::int32_t> candidates_a, candidates_b;  ///< triangles to map faces back to
   /// Merge exactly coplanar adjacent faces of the clipped solids into polygons before Nef.
   bool merge_coplanar = true;
+  /// Clip from the triangles meeting the prism (clip_zone_locally); false, or when its checks
+  /// fail: PMP::clip of the whole mesh.
+  bool clip_submesh = true;
+  /// Whether each side is a closed surface (has_closed_edges): -1 not known (measured here).
+  int a_closed = -1, b_closed = -1;
 };
 struct NefContact {
   bool ok = false;
@@ -124,9 +154,28 @@ struct NefContact {
   std::vector<std::int32_t> triangles_a, triangles_b;  ///< candidates lying on a 2D facet
   std::int64_t input_facets = 0;    ///< facets given to Nef (after the coplanar merge)
   std::int64_t clipped_facets = 0;  ///< facets of the two clipped solids (before it)
+  std::int32_t clip_fallbacks = 0;  ///< sides clipped as whole meshes because the local clip failed
+  std::string fallback_reason;      ///< the first local clip's failure
   double seconds = 0;
 };
 NefContact compute_nef_contact(const NefZone& zone);
+
+/// Every directed edge of the mesh used by exactly one triangle and its reverse by exactly one
+/// (a closed, consistently oriented surface; what PMP::clip's closed input needs). Linear time.
+bool has_closed_edges(const TriangleMesh& mesh);
+
+/// Both zone clips of each side of a zone, compared (tests): the local clip and PMP::clip of the
+/// whole mesh. Volumes and areas of the clipped solids in model units.
+struct ZoneClipComparison {
+  bool local_ok[2] = {false, false};  ///< the local clip passed its checks
+  std::string problem;                ///< why not, or why a clip failed
+  double volume_local[2] = {0, 0}, volume_whole[2] = {0, 0};
+  double area_local[2] = {0, 0}, area_whole[2] = {0, 0};
+  bool same_volume[2] = {false, false};  ///< exactly equal volumes (exact arithmetic)
+  bool same_solid[2] = {false, false};   ///< equal point sets (Nef symmetric difference empty)
+  std::int64_t faces_local[2] = {0, 0}, faces_whole[2] = {0, 0};
+};
+ZoneClipComparison compare_zone_clips(const NefZone& zone);
 
 /// Peak resident memory of this process so far (kB; 0 when unknown).
 long peak_memory_kb();

@@ -10,6 +10,10 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/Box_intersection_d/Box_with_info_d.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -28,6 +32,7 @@ namespace {
 using EK = CGAL::Exact_predicates_exact_constructions_kernel;
 using EMesh = CGAL::Surface_mesh<EK::Point_3>;
 using Nef = CGAL::Nef_polyhedron_3<EK>;
+using Vertex = EMesh::Vertex_index;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 EK::Point_3 to_epoint(const Vec3& v) { return {v.x, v.y, v.z}; }
@@ -80,16 +85,15 @@ void make_prism(const NefZone& zone, EMesh& out) {
   }
 }
 
-bool clip_to_zone(const TriangleMesh& m, const NefZone& zone, EMesh& out, std::string& problem) {
+bool clip_whole(const TriangleMesh& m, const EMesh& prism, EMesh& out, std::string& problem) {
   to_emesh(m, out);
   if (!CGAL::is_closed(out)) {
     problem = "a side is not a closed manifold surface";
     return false;
   }
-  EMesh prism;
-  make_prism(zone, prism);
+  EMesh clipper = prism;  // PMP::clip takes it by reference; do_not_modify keeps it as it is
   try {
-    if (!PMP::clip(out, prism, CGAL::parameters::clip_volume(true), CGAL::parameters::do_not_modify(true))) {
+    if (!PMP::clip(out, clipper, CGAL::parameters::clip_volume(true), CGAL::parameters::do_not_modify(true))) {
       problem = "PMP::clip failed";
       return false;
     }
@@ -97,7 +101,218 @@ bool clip_to_zone(const TriangleMesh& m, const NefZone& zone, EMesh& out, std::s
     problem = std::string("PMP::clip: ") + e.what();
     return false;
   }
+  out.collect_garbage();
   return true;
+}
+
+// The closed solid m ∩ prism (m closed) from the triangles of m whose box meets the prism's
+// (every triangle meeting the prism is among them) instead of the whole mesh, which clip_whole
+// converts to Epeck and corefines whole (and which, with do_not_modify on the prism, keeps only
+// m's surface inside the prism: an open surface, not the solid): the submesh s is corefined with the prism;
+// s's faces split into regions by the intersection edges (edges both meshes have after
+// corefinement: their points are the same exact objects), each region inside or outside the prism
+// (Side_of_triangle_mesh, exact, on one face of it); then every boundary halfedge u -> v of the
+// inside regions is closed by the prism's halfedge v -> u, whose face is kept and whose twin's face
+// is dropped, and the prism's faces take those labels across the other edges. The result is
+// checked closed, manifold and outward oriented. Any doubt (a face of s on the prism, a region of
+// the prism with no label or two, a boundary of s reached inside the prism) returns false with the
+// reason, and the caller clips the whole mesh.
+bool clip_zone_locally(const TriangleMesh& m, const EMesh& prism, EMesh& out, std::string& why) {
+  CGAL::Bbox_3 pbox;
+  for (const auto v : prism.vertices()) pbox += prism.point(v).bbox();
+  EMesh s;
+  {
+    std::vector<std::int32_t> vmap(m.vertices.size(), -1);
+    for (const auto& tri : m.triangles) {
+      const Vec3& p = m.vertices[tri[0]];
+      const Vec3& q = m.vertices[tri[1]];
+      const Vec3& r = m.vertices[tri[2]];
+      if (std::max({p.x, q.x, r.x}) < pbox.xmin() || std::min({p.x, q.x, r.x}) > pbox.xmax() ||
+          std::max({p.y, q.y, r.y}) < pbox.ymin() || std::min({p.y, q.y, r.y}) > pbox.ymax() ||
+          std::max({p.z, q.z, r.z}) < pbox.zmin() || std::min({p.z, q.z, r.z}) > pbox.zmax())
+        continue;
+      Vertex f[3];
+      for (int k = 0; k < 3; ++k) {
+        std::int32_t& id = vmap[tri[k]];
+        if (id < 0) id = static_cast<std::int32_t>(s.add_vertex(to_epoint(m.vertices[tri[k]])));
+        f[k] = Vertex(static_cast<EMesh::size_type>(id));
+      }
+      if (s.add_face(f[0], f[1], f[2]) == EMesh::null_face()) {
+        why = "the submesh is not manifold";
+        return false;
+      }
+    }
+  }
+  if (s.number_of_faces() == 0) {
+    why = "no triangle meets the prism's box";
+    return false;
+  }
+  EMesh p = prism;
+  try {
+    PMP::corefine(s, p);
+  } catch (const std::exception& e) {
+    why = std::string("PMP::corefine: ") + e.what();
+    return false;
+  }
+  // The prism's vertex of each vertex of s that corefinement shares with it (same exact object).
+  std::unordered_map<CGAL::Handle::Id_type, Vertex> p_vertex;  // lookups only, never iterated
+  for (const auto v : p.vertices()) p_vertex.emplace(p.point(v).id(), v);
+  std::vector<Vertex> s_to_p(s.num_vertices(), EMesh::null_vertex());
+  for (const auto v : s.vertices()) {
+    const auto it = p_vertex.find(s.point(v).id());
+    if (it != p_vertex.end()) s_to_p[static_cast<std::size_t>(v)] = it->second;
+  }
+  // The prism's halfedge from a to b (vertices of s), or null.
+  auto prism_halfedge = [&](Vertex a, Vertex b) {
+    const Vertex pa = s_to_p[static_cast<std::size_t>(a)], pb = s_to_p[static_cast<std::size_t>(b)];
+    if (pa == EMesh::null_vertex() || pb == EMesh::null_vertex()) return EMesh::null_halfedge();
+    const auto found = CGAL::halfedge(pa, pb, p);
+    return found.second ? found.first : EMesh::null_halfedge();
+  };
+  // Regions of s between intersection edges, in face index order; one exact test each.
+  CGAL::Side_of_triangle_mesh<EMesh, EK> side_of_prism(prism);
+  std::vector<std::int32_t> region(s.num_faces(), -1);
+  std::vector<char> region_inside;
+  std::vector<EMesh::Face_index> stack;
+  for (const auto f : s.faces()) {
+    if (region[static_cast<std::size_t>(f)] >= 0) continue;
+    const auto h = s.halfedge(f);
+    const EK::Point_3 c = CGAL::centroid(s.point(s.source(h)), s.point(s.target(h)), s.point(s.target(s.next(h))));
+    const CGAL::Bounded_side bs = side_of_prism(c);
+    if (bs == CGAL::ON_BOUNDARY) {
+      why = "a face of the submesh lies on the prism";
+      return false;
+    }
+    const std::int32_t id = static_cast<std::int32_t>(region_inside.size());
+    region_inside.push_back(bs == CGAL::ON_BOUNDED_SIDE);
+    region[static_cast<std::size_t>(f)] = id;
+    stack.assign(1, f);
+    while (!stack.empty()) {
+      const auto g = stack.back();
+      stack.pop_back();
+      for (const auto e : CGAL::halfedges_around_face(s.halfedge(g), s)) {
+        const auto o = s.opposite(e);
+        if (s.is_border(o) || prism_halfedge(s.source(e), s.target(e)) != EMesh::null_halfedge() ||
+            prism_halfedge(s.target(e), s.source(e)) != EMesh::null_halfedge())
+          continue;
+        const auto n = s.face(o);
+        if (region[static_cast<std::size_t>(n)] >= 0) continue;
+        region[static_cast<std::size_t>(n)] = id;
+        stack.push_back(n);
+      }
+    }
+  }
+  auto inside = [&](EMesh::Face_index f) { return region_inside[region[static_cast<std::size_t>(f)]] != 0; };
+  // Seeds on the prism from the boundary of the inside part of s.
+  std::vector<signed char> keep(p.num_faces(), -1);  // -1 unknown, 0 dropped, 1 kept
+  std::vector<char> separator(p.num_edges(), 0);
+  auto label = [&](EMesh::Face_index f, signed char value) {
+    signed char& k = keep[static_cast<std::size_t>(f)];
+    if (k >= 0 && k != value) return false;
+    k = value;
+    return true;
+  };
+  bool any_inside = false;
+  for (const auto f : s.faces()) {
+    if (!inside(f)) continue;
+    any_inside = true;
+    for (const auto h : CGAL::halfedges_around_face(s.halfedge(f), s)) {
+      const auto o = s.opposite(h);
+      if (s.is_border(o)) {
+        why = "the submesh's boundary lies inside the prism";
+        return false;
+      }
+      if (inside(s.face(o))) continue;
+      const auto ph = prism_halfedge(s.target(h), s.source(h));
+      if (ph == EMesh::null_halfedge() || p.is_border(ph) || p.is_border(p.opposite(ph))) {
+        why = "an edge of the clipped surface is not on the prism";
+        return false;
+      }
+      if (!label(p.face(ph), 1) || !label(p.face(p.opposite(ph)), 0)) {
+        why = "a face of the prism is both inside and outside";
+        return false;
+      }
+      separator[static_cast<std::size_t>(p.edge(ph))] = 1;
+    }
+  }
+  if (!any_inside) {
+    why = "no face of the submesh lies inside the prism";
+    return false;
+  }
+  for (const auto f : p.faces()) {
+    if (keep[static_cast<std::size_t>(f)] < 0) continue;
+    stack.assign(1, f);
+    while (!stack.empty()) {
+      const auto g = stack.back();
+      stack.pop_back();
+      for (const auto h : CGAL::halfedges_around_face(p.halfedge(g), p)) {
+        if (separator[static_cast<std::size_t>(p.edge(h))]) continue;
+        const auto o = p.opposite(h);
+        if (p.is_border(o)) continue;
+        const auto n = p.face(o);
+        const signed char k = keep[static_cast<std::size_t>(g)];
+        if (keep[static_cast<std::size_t>(n)] == k) continue;
+        if (keep[static_cast<std::size_t>(n)] >= 0) {
+          why = "a region of the prism is both inside and outside";
+          return false;
+        }
+        keep[static_cast<std::size_t>(n)] = k;
+        stack.push_back(n);
+      }
+    }
+  }
+  // The result: inside faces of s, then kept faces of the prism, vertices by exact object.
+  std::unordered_map<CGAL::Handle::Id_type, Vertex> out_vertex;  // lookups only, never iterated
+  auto add_vertex = [&](const EK::Point_3& pt) {
+    const auto ins = out_vertex.emplace(pt.id(), EMesh::null_vertex());
+    if (ins.second) ins.first->second = out.add_vertex(pt);
+    return ins.first->second;
+  };
+  auto add_face = [&](const EMesh& mesh, EMesh::Face_index f) {
+    std::vector<Vertex> vs;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) vs.push_back(add_vertex(mesh.point(v)));
+    return out.add_face(vs) != EMesh::null_face();
+  };
+  for (const auto f : s.faces())
+    if (inside(f) && !add_face(s, f)) {
+      why = "the clipped surface is not manifold";
+      return false;
+    }
+  for (const auto f : p.faces()) {
+    const signed char k = keep[static_cast<std::size_t>(f)];
+    if (k < 0) {
+      why = "a region of the prism has no side";
+      return false;
+    }
+    if (k == 1 && !add_face(p, f)) {
+      why = "the clipped surface is not manifold";
+      return false;
+    }
+  }
+  if (!CGAL::is_closed(out)) {
+    why = "the clipped surface is not closed";
+    return false;
+  }
+  if (!PMP::is_outward_oriented(out)) {
+    why = "the clipped surface is not outward oriented";
+    return false;
+  }
+  return true;
+}
+
+// m ∩ prism: locally when allowed and its checks pass (a closed solid), else PMP::clip of the
+// whole mesh (m's surface inside the prism; counted in fallbacks, the first reason kept). Nef's
+// 2D part of A ∩ B, the contact, is the same from both (tests/interfaces/test_zone_clip.cpp).
+bool clip_to_zone(const TriangleMesh& m, int closed, const EMesh& prism, bool local, EMesh& out,
+                  std::string& problem, NefContact& stats) {
+  if (local && (closed > 0 || (closed < 0 && has_closed_edges(m)))) {
+    std::string why;
+    if (clip_zone_locally(m, prism, out, why)) return true;
+    out.clear();
+    ++stats.clip_fallbacks;
+    if (stats.fallback_reason.empty()) stats.fallback_reason = why;
+  }
+  return clip_whole(m, prism, out, problem);
 }
 
 struct UnionFind {
@@ -116,8 +331,6 @@ struct UnionFind {
 // keep their triangles. Then a vertex between exactly two faces of ≥ 4 vertices, collinear
 // with its two neighbours in both, is dropped from both (the strip's layer vertices). Faces are
 // visited in index order: the result depends on the input's indices only.
-using Vertex = EMesh::Vertex_index;
-
 std::size_t merge_coplanar_faces(const EMesh& in, EMesh& out) {
   const std::size_t nf = in.number_of_faces();
   UnionFind uf(static_cast<int>(nf));
@@ -230,8 +443,11 @@ std::size_t merge_coplanar_faces(const EMesh& in, EMesh& out) {
 NefContact compute_nef_contact(const NefZone& zone) {
   const auto t0 = std::chrono::steady_clock::now();
   NefContact out;
-  EMesh ma, mb;
-  if (!clip_to_zone(*zone.a, zone, ma, out.problem) || !clip_to_zone(*zone.b, zone, mb, out.problem)) return out;
+  EMesh ma, mb, prism;
+  make_prism(zone, prism);
+  if (!clip_to_zone(*zone.a, zone.a_closed, prism, zone.clip_submesh, ma, out.problem, out) ||
+      !clip_to_zone(*zone.b, zone.b_closed, prism, zone.clip_submesh, mb, out.problem, out))
+    return out;
   out.clipped_facets = static_cast<std::int64_t>(ma.number_of_faces() + mb.number_of_faces());
   out.input_facets = out.clipped_facets;
   if (ma.number_of_faces() == 0 || mb.number_of_faces() == 0) {
@@ -241,8 +457,7 @@ NefContact compute_nef_contact(const NefZone& zone) {
   try {
     EMesh pa, pb;
     if (zone.merge_coplanar) {
-      ma.collect_garbage();  // PMP::clip leaves removed elements: indices must be 0..n-1
-      mb.collect_garbage();
+      // (clip_whole collected PMP::clip's removed elements: indices are 0..n-1)
       out.input_facets = static_cast<std::int64_t>(merge_coplanar_faces(ma, pa) + merge_coplanar_faces(mb, pb));
     } else {
       pa = std::move(ma);
@@ -393,6 +608,70 @@ NefContact compute_nef_contact(const NefZone& zone) {
     out.problem = std::string("Nef_polyhedron_3: ") + e.what();
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+bool has_closed_edges(const TriangleMesh& mesh) {
+  const std::size_t n = mesh.triangles.size(), nv = mesh.vertices.size();
+  std::vector<std::uint32_t> start(nv + 1, 0), star(3 * n);
+  for (const auto& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      if (static_cast<std::size_t>(tri[k]) >= nv) return false;
+      ++start[tri[k] + 1];
+    }
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < n; ++t)
+      for (int k = 0; k < 3; ++k) star[fill[mesh.triangles[t][k]]++] = static_cast<std::uint32_t>(t);
+  }
+  for (const auto& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const auto u = tri[k], v = tri[(k + 1) % 3];
+      if (u == v) return false;
+      int forward = 0, backward = 0;
+      for (std::uint32_t i = start[u]; i < start[u + 1]; ++i) {
+        if (i > start[u] && star[i - 1] == star[i]) continue;
+        const auto& o = mesh.triangles[star[i]];
+        for (int j = 0; j < 3; ++j) {
+          forward += o[j] == u && o[(j + 1) % 3] == v;
+          backward += o[j] == v && o[(j + 1) % 3] == u;
+        }
+      }
+      if (forward != 1 || backward != 1) return false;
+    }
+  return n > 0;
+}
+
+ZoneClipComparison compare_zone_clips(const NefZone& zone) {
+  ZoneClipComparison out;
+  EMesh prism;
+  make_prism(zone, prism);
+  const TriangleMesh* sides[2] = {zone.a, zone.b};
+  for (int k = 0; k < 2; ++k) {
+    EMesh local, whole;
+    std::string why;
+    out.local_ok[k] = has_closed_edges(*sides[k]) && clip_zone_locally(*sides[k], prism, local, why);
+    if (!out.local_ok[k] && out.problem.empty()) out.problem = why.empty() ? "a side is not closed" : why;
+    if (!clip_whole(*sides[k], prism, whole, why)) {
+      out.problem = why;
+      continue;
+    }
+    out.faces_whole[k] = static_cast<std::int64_t>(whole.number_of_faces());
+    out.volume_whole[k] = CGAL::to_double(PMP::volume(whole));
+    out.area_whole[k] = CGAL::to_double(PMP::area(whole));
+    if (!out.local_ok[k]) continue;
+    out.faces_local[k] = static_cast<std::int64_t>(local.number_of_faces());
+    out.volume_local[k] = CGAL::to_double(PMP::volume(local));
+    out.area_local[k] = CGAL::to_double(PMP::area(local));
+    out.same_volume[k] = PMP::volume(local) == PMP::volume(whole);
+    if (local.number_of_faces() == 0 || whole.number_of_faces() == 0) {
+      out.same_solid[k] = local.number_of_faces() == whole.number_of_faces();
+      continue;
+    }
+    const Nef nl(local), nw(whole);
+    out.same_solid[k] = nl == nw;
+  }
   return out;
 }
 

@@ -66,6 +66,11 @@ struct InterfaceOptions {
   /// (exact predicates; same Nef result, far fewer facets: a cylinder's facet strip over many
   /// z layers is one polygon). false: Nef gets the clipped triangles (the reference).
   bool merge_coplanar_facets = true;
+  /// Clip each side to the Nef zone from its triangles that meet the zone's prism (corefined with
+  /// the prism, the prism's faces inside the solid added; checked closed and outward oriented)
+  /// instead of PMP::clip of the whole mesh; the same solid. A side whose local clip fails a check
+  /// is clipped whole (Interface3D::nef_clip_fallbacks). false: always whole (the reference).
+  bool clip_zone_submesh = true;
 };
 
 /// A polyline of an imprint (interface boundary) in the master sector, model units.
@@ -109,6 +114,9 @@ struct Interface3D {
   std::vector<ImprintCurve> imprints;   ///< the boundary in the master sector (both sides share it)
   double nef_seconds = 0, predicate_seconds = 0;
   std::int64_t nef_facets = 0;          ///< facets of the two clipped solids given to Nef
+  /// Sides (0-2) whose Nef zone was clipped from the whole mesh because the local clip
+  /// (InterfaceOptions::clip_zone_submesh) failed a check.
+  std::int32_t nef_clip_fallbacks = 0;
   /// n when the predicate path ran on one angular window of 2π/n (zone symmetry), 0 when on the
   /// whole turn.
   std::int32_t window_order = 0;
