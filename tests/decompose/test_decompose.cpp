@@ -303,12 +303,12 @@ TEST_CASE("rim slots: the column meshes complete and clean", "[decompose][mesh]"
   SECTION("12 slots, 96 rim facets") { check_column_meshes_clean(models::make_rim_slots(12, 96, 4.0, 14.0)); }
 }
 
-// Known regression of session 6 (2b6092c, the quad mesher's split of free curves at polyline
-// corners sharper than 35°, QuadMeshOptions::shape_corner_rad): on 6 wide slots on a 120-facet
-// rim the column's mesh has 18 duplicate (unmerged coincident) nodes and 94.9 % of hexes >= 0.5.
-// With shape_corner_rad = 0 it passes, but then engine5 coarse falls to 94.3 % >= 0.5; the
-// split's effect on the column mesher's wall ends is not yet understood.
-TEST_CASE("rim slots: 6 wide slots on a 120-facet rim mesh complete and clean", "[decompose][mesh][!mayfail]") {
+// 6 wide slots on a 120-facet rim: the regression of 2b6092c (18 duplicate nodes, 94.9 % of hexes
+// >= 0.5). The duplicates were two interior nodes of the section's free face 2.6e-4 apart: the
+// quad smoother, scored by the scaled Jacobian (blind to edge length), had pulled a node onto its
+// neighbour. The corner split only changed which mesh the count rule kept (the size-0.5 retry);
+// the smoother now refuses moves that leave an edge shorter than 1/10 of the node's mean edge.
+TEST_CASE("rim slots: 6 wide slots on a 120-facet rim mesh complete and clean", "[decompose][mesh]") {
   check_column_meshes_clean(models::make_rim_slots(6, 120, 8.0, 12.0));
 }
 

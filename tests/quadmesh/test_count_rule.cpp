@@ -55,8 +55,9 @@ bool within(const QuadQuality& q, const QuadMeshOptions& o) {
 
 TEST_CASE("count rule: within the bounds the first mesh is kept, else the fewest quads within them", "[quadmesh]") {
   // (hole centre x, radius, intervals across, size) on a 15 x 30 plate, 7 intervals along:
-  // the first two meet the bounds at once, the others not (measured first meshes: min SJ
-  // 0.29 / 93 %, 0.49 / 88 %, 0.45 / 90 %, 0.30 / 84 %).
+  // the first two meet the bounds at once, and (since the smoother's edge-collapse guard) the
+  // fifth, 0.42 / 95.6 %; the others not (measured first meshes: min SJ 0.29 / 93 %, 0.49 / 88 %,
+  // 0.13 / 73 %; before the guard the fifth was 0.45 / 90 % and the last 0.30 / 84 %).
   struct Case {
     double cx, radius;
     int nw;
@@ -104,7 +105,7 @@ TEST_CASE("count rule: within the bounds the first mesh is kept, else the fewest
       if (!any) CHECK(all.quality.min_scaled_jacobian >= base.quality.min_scaled_jacobian - 1e-12);
     }
   }
-  CHECK(retried == 4);
+  CHECK(retried == 3);
 }
 
 TEST_CASE("count rule: the same input gives the same mesh", "[quadmesh]") {

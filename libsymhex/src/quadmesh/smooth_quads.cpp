@@ -84,6 +84,36 @@ class Smoother {
     l.mean = trial_.empty() ? 1.0 : sum / static_cast<double>(trial_.size());
     return l;
   }
+  // The shortest and the mean length of the edges at v (its two neighbours in every quad).
+  void measure_edges(std::uint32_t v, double& shortest, double& mean) const {
+    shortest = INFINITY;
+    double sum = 0;
+    int count = 0;
+    for (std::uint32_t k = inc_.start[v]; k < inc_.start[v + 1]; ++k) {
+      const Quad& q = quads_[inc_.quads[k]];
+      int c = 0;
+      while (q[c] != v) ++c;
+      for (int o : {1, 3}) {
+        const double len = norm(nodes_[q[(c + o) % 4]] - nodes_[v]);
+        shortest = std::min(shortest, len);
+        sum += len;
+        ++count;
+      }
+    }
+    mean = count ? sum / count : 0.0;
+  }
+  // The scaled Jacobian is blind to edge length, so a move may pull a node onto a neighbour
+  // (a quad with a vanishing edge keeps its corner angles): such a move is refused when it
+  // leaves an edge at v shorter than kCollapseFraction of v's mean edge and shorter than
+  // v's shortest edge was before (a node already there is not forced out). Untangling comes
+  // first: around an inverted quad (before_min <= 0) every improving move stays allowed.
+  bool collapses(std::uint32_t v, double shortest_before, double before_min) const {
+    if (!(before_min > 0)) return false;
+    double shortest = 0, mean = 0;
+    measure_edges(v, shortest, mean);
+    return shortest < kCollapseFraction * mean && shortest < shortest_before;
+  }
+  static constexpr double kCollapseFraction = 0.1;
   void commit(std::uint32_t v) {
     for (std::uint32_t k = inc_.start[v]; k < inc_.start[v + 1]; ++k) sj_[inc_.quads[k]] = trial_[k - inc_.start[v]];
   }
@@ -136,10 +166,13 @@ void smooth_quads(std::vector<Vec2>& nodes, const std::vector<Quad>& quads, std:
       const double h = std::sqrt(h2 / count);
       if (norm(target - old) < 1e-4 * h) continue;
       const Local before = sm.cached(v);
+      double shortest_before = 0, mean_before = 0;
+      sm.measure_edges(v, shortest_before, mean_before);
       for (double step : {1.0, 0.5, 0.25}) {
         nodes[v] = old + (target - old) * step;
         Local after = sm.trial(v);
-        if (after.min > 0 && (after.min >= before.min || (after.min >= 0.6 && after.mean >= before.mean))) {
+        if (after.min > 0 && (after.min >= before.min || (after.min >= 0.6 && after.mean >= before.mean)) &&
+            !sm.collapses(v, shortest_before, before.min)) {
           sm.commit(v);
           if (norm(nodes[v] - old) > 1e-3 * h) {
             wake(v);
@@ -168,11 +201,13 @@ void smooth_quads(std::vector<Vec2>& nodes, const std::vector<Quad>& quads, std:
       for (int round = 0; round < 30 && step > 1e-4 * h; ++round) {
         bool improved = false;
         const Vec2 centre = nodes[v];
+        double shortest_before = 0, mean_before = 0;
+        sm.measure_edges(v, shortest_before, mean_before);
         for (int d = 0; d < 8; ++d) {
           double a = d * 0.78539816339744831;
           nodes[v] = centre + Vec2{std::cos(a), std::sin(a)} * step;
           Local l = sm.trial(v);
-          if (l.min > best.min) {
+          if (l.min > best.min && !sm.collapses(v, shortest_before, best.min)) {
             best = l;
             sm.commit(v);
             improved = true;
