@@ -493,16 +493,17 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     const auto oe = robust_extent(fp.loops, ft.radial_strip ? 0 : 1, 0.02);
     ft.other_lo = oe.first;
     ft.other_hi = oe.second;
-    // A face passing nearer the axis than its vertices (a wall through the axis) folds its
-    // image there, beyond its outline footprint: the feature reaches down to the triangles'
-    // own nearest radius.
+    // A face through the axis (a cross hole's wall) folds its image there, beyond its outline
+    // footprint: the feature reaches down to r = 0. Only through the axis: every chord facet
+    // passes nearer the axis than its vertices (laufrad's blades by 4 at r 480), which the
+    // outline already accounts for.
     {
       double r_fold = 1e300;
       for (std::size_t t : tris) r_fold = std::min(r_fold, distance_to_axis(mesh, mesh.triangles[t], frame));
       double& r_lo = ft.radial_strip ? ft.other_lo : ft.strip_lo;
-      if (r_fold < r_lo - tol.contact_abs()) {
+      if (r_fold <= tol.contact_abs() && r_lo > tol.contact_abs()) {
         ft.note_fold = r_fold;
-        r_lo = std::max(0.0, r_fold <= tol.contact_abs() ? 0.0 : r_fold);
+        r_lo = 0;
       }
     }
     // Angular coverage: the smallest arc over the master instance (all triangles when the
