@@ -129,19 +129,8 @@ void to_mesh(const TriangleMesh& t, Mesh& out) {
   for (const auto& f : t.triangles) out.add_face(v[f[0]], v[f[1]], v[f[2]]);
 }
 
-// A hub with 10 lugs (half the turn) whose tips touch a casing bore (r 50), both cylindrical
-// grids of `div` divisions with `nz` layers over the lugs' z range: identical facets.
-std::vector<Component> lug_contact(int div, int nz) {
-  std::vector<double> zs{0};
-  for (int k = 0; k <= nz; ++k) zs.push_back(6 + 18.0 * k / nz);
-  zs.push_back(30);
-  const int layers = static_cast<int>(zs.size()) - 1;
-  m::CylindricalGrid hub(div, {20, 40, 50}, zs), casing(div, {50, 60}, zs);
-  hub.set(0, div, 0, 1, 0, layers, true);
-  casing.set(0, div, 0, 1, 0, layers, true);
-  for (int j = 0; j < 10; ++j) hub.set(j * div / 10 - div / 40, div / 20, 1, 2, 1, layers - 1, true);
-  return {{"hub", "", 0, m::mesh_cylindrical_grid(hub)}, {"casing", "", 0, m::mesh_cylindrical_grid(casing)}};
-}
+// A hub with 10 lugs (half the turn) whose tips touch a casing bore (r 50): identical facets.
+std::vector<Component> lug_contact(int div, int nz) { return m::make_lug_contact(div, nz).components; }
 
 void bench_case(const std::string& name, const std::vector<Component>& comps) {
   Assembly a;

@@ -133,6 +133,14 @@ struct CylindricalGrid {
 /// boundary would not be edge-manifold) or no cell is filled.
 TriangleMesh mesh_cylindrical_grid(const CylindricalGrid& grid);
 
+/// The interface benchmark's lug contact: a hub (r 20-40, z 0-30) with 10 lugs (r 40-50, z 6-24,
+/// each 1/20 of the turn: half the turn in all) whose tips touch a casing bore (r 50-60), both
+/// cylindrical grids of `divisions` with `layers_over_lugs` layers over the lugs' z range, so the
+/// two sides' facets are identical. `shift_one_lug` turns lug 3 by divisions/120 steps (3°): the
+/// lugs are then no cyclic group. Contact triangles: 11,520 at (180, 18), 53,680 at (360, 46),
+/// 206,720 at (720, 92).
+Assembly make_lug_contact(int divisions, int layers_over_lugs, bool shift_one_lug = false);
+
 /// Concatenates disjoint closed meshes into one mesh (several shells; no boolean).
 TriangleMesh merge_meshes(const std::vector<TriangleMesh>& meshes);
 

@@ -26,19 +26,7 @@ namespace {
 Assembly bundled(const char* name) { return read_assembly({test::bundled_example(name).string()}); }
 
 // The bench's lug contact: a hub with 10 lugs whose tips touch a casing bore (r 50).
-Assembly lug_contact(int div, int nz) {
-  std::vector<double> zs{0};
-  for (int k = 0; k <= nz; ++k) zs.push_back(6 + 18.0 * k / nz);
-  zs.push_back(30);
-  const int layers = static_cast<int>(zs.size()) - 1;
-  m::CylindricalGrid hub(div, {20, 40, 50}, zs), casing(div, {50, 60}, zs);
-  hub.set(0, div, 0, 1, 0, layers, true);
-  casing.set(0, div, 0, 1, 0, layers, true);
-  for (int j = 0; j < 10; ++j) hub.set(j * div / 10 - div / 40, div / 20, 1, 2, 1, layers - 1, true);
-  Assembly a;
-  a.components = {{"hub", "", 0, m::mesh_cylindrical_grid(hub)}, {"casing", "", 0, m::mesh_cylindrical_grid(casing)}};
-  return a;
-}
+Assembly lug_contact(int div, int nz) { return m::make_lug_contact(div, nz); }
 
 // Runs the stage with the local clip and with the whole-mesh clip; every Nef interface equal.
 // Then both clips of each side compared on a zone per interface: the master sector over the

@@ -83,22 +83,7 @@ Assembly bundled(const char* name) { return read_assembly({test::bundled_example
 
 // The bench's lug contact: a hub with 10 lugs (half the turn) whose tips touch a casing bore
 // (r 50); `shifted` turns lug 3 by 3° (the lugs are then no cyclic group).
-Assembly lug_contact(int div, int nz, bool shifted = false) {
-  std::vector<double> zs{0};
-  for (int k = 0; k <= nz; ++k) zs.push_back(6 + 18.0 * k / nz);
-  zs.push_back(30);
-  const int layers = static_cast<int>(zs.size()) - 1;
-  m::CylindricalGrid hub(div, {20, 40, 50}, zs), casing(div, {50, 60}, zs);
-  hub.set(0, div, 0, 1, 0, layers, true);
-  casing.set(0, div, 0, 1, 0, layers, true);
-  for (int j = 0; j < 10; ++j) {
-    const int shift = shifted && j == 3 ? div / 120 : 0;
-    hub.set(j * div / 10 - div / 40 + shift, div / 20, 1, 2, 1, layers - 1, true);
-  }
-  Assembly a;
-  a.components = {{"hub", "", 0, m::mesh_cylindrical_grid(hub)}, {"casing", "", 0, m::mesh_cylindrical_grid(casing)}};
-  return a;
-}
+Assembly lug_contact(int div, int nz, bool shifted = false) { return m::make_lug_contact(div, nz, shifted); }
 
 }  // namespace
 
