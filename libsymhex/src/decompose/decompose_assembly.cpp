@@ -11,7 +11,6 @@
 #include <tuple>
 
 #include "decompose/decompose_detail.h"
-#include "detail/distance_to_origin.h"
 #include "decompose/plan_transition_bands.h"
 #include "decompose/test_mirror_symmetry.h"
 #include "symhex/core/error.h"
@@ -147,7 +146,19 @@ double distance_to_axis(const TriangleMesh& mesh, const std::array<std::uint32_t
     const Cylindrical c = frame.to_cylindrical(mesh.vertices[tri[k]]);
     p[k] = {c.r * std::cos(c.theta), c.r * std::sin(c.theta)};
   }
-  return detail::distance_to_origin(p);
+  const double a = cross(p[1] - p[0], p[2] - p[0]);
+  if (a != 0) {  // the axis pierces the projected triangle
+    const double w0 = cross(p[1], p[2]), w1 = cross(p[2], p[0]), w2 = cross(p[0], p[1]);
+    if ((w0 >= 0 && w1 >= 0 && w2 >= 0 && a > 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0 && a < 0)) return 0;
+  }
+  double d = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 u = p[k], v = p[(k + 1) % 3], e = v - u;
+    const double l2 = dot(e, e);
+    const double t = l2 > 0 ? std::clamp(-dot(u, e) / l2, 0.0, 1.0) : 0.0;
+    d = std::min(d, norm(u + e * t));
+  }
+  return d;
 }
 
 /// Area-weighted min(|n·v|, |n × v|) of the triangles `tris` not normal to a cylindrical basis

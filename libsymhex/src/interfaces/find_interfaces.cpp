@@ -13,7 +13,6 @@
 #include <set>
 #include <string>
 
-#include "detail/distance_to_origin.h"
 #include "interfaces/interfaces_detail.h"
 #include "symhex/core/angles.h"
 #include "symhex/core/axis.h"
@@ -57,6 +56,20 @@ void angular_interval(const std::vector<Vec2>& xy, double& lo, double& span) {
   span = mx - mn;
 }
 
+double distance_to_origin(const Vec2 (&p)[3]) {
+  const double s0 = cross(p[1] - p[0], Vec2{0, 0} - p[0]), s1 = cross(p[2] - p[1], Vec2{0, 0} - p[1]),
+               s2 = cross(p[0] - p[2], Vec2{0, 0} - p[2]);
+  if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0;
+  double best = 1e300;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 a = p[i], b = p[(i + 1) % 3], d = b - a;
+    const double l2 = dot(d, d);
+    const double t = l2 > 0 ? std::clamp(-dot(a, d) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, norm(a + d * t));
+  }
+  return best;
+}
+
 TriangleExtents compute_extents(const TriangleMesh& m, const CylindricalFrame& frame) {
   TriangleExtents e;
   const std::size_t n = m.triangles.size();
@@ -71,7 +84,7 @@ TriangleExtents compute_extents(const TriangleMesh& m, const CylindricalFrame& f
       zs[k] = dot(d, frame.e_z());
       rmax = std::max(rmax, norm(xy[k]));
     }
-    e.r_min[t] = detail::distance_to_origin(xy);
+    e.r_min[t] = distance_to_origin(xy);
     e.r_max[t] = rmax;
     e.z_min[t] = std::min({zs[0], zs[1], zs[2]});
     e.z_max[t] = std::max({zs[0], zs[1], zs[2]});
