@@ -2,14 +2,18 @@
 // the rim are material regions of the meridian arrangement (closed by the teeth's envelope), so
 // every cell's volume is its own material's, not a neighbour's flux.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "models/fixtures.h"
 #include "support/decompose_run.h"
 #include "support/test_support.h"
+#include "symhex/check/check_hex_mesh.h"
+#include "symhex/sweep/mesh_emr.h"
 
 using namespace symhex;
 
@@ -81,7 +85,11 @@ TEST_CASE("toothed disc: the teeth are a C12 sector cell, nothing residual", "[d
   const models::Fixture f = models::make_toothed_disc(12, 48);
   const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, false);
   CHECK(count_kind(r.fine, CellKind::kResidual) == 0);
-  CHECK(count_kind(r.fine, CellKind::kSector) == 1);
+  // One C12 column of two sector cells: the ring below the root circle and the teeth (the root
+  // circle is a sub-strip line, see below).
+  REQUIRE(r.fine.columns.size() == 1);
+  CHECK(r.fine.columns[0].order == 12);
+  CHECK(count_kind(r.fine, CellKind::kSector) == 2);
 }
 
 TEST_CASE("mcad spur gear: its cells add up to its volume within 1e-4 and every cell volume is positive", "[decompose][gear][real]") {
@@ -100,12 +108,114 @@ TEST_CASE("mcad spur gear: its cells add up to its volume within 1e-4 and every 
   }
 }
 
-// How far symhex mesh gets on the spur gear: the revolve cell (hub, bore, web rings, rim) and the
-// C6 holes' column mesh (before the envelope chains the C6 column was left out, "a feature loop
-// touches the boundary of the master sector's cross-section", and 900 hexes were all there was);
-// the C30 teeth are left out and named (their walls reach the free tip circle: free linking
-// sides with walls, docs/emr.md).
-TEST_CASE("mcad spur gear: symhex mesh meshes the hub, web and rim and the C6 column, the C30 teeth left out and named", "[decompose][gear][real][cli]") {
+// Teeth whose tips are a free circle (docs/emr.md "Free tip circles"): the sector cut runs
+// through a gap between two teeth, void from the root circle to the tip circle, so the first
+// decomposition pass's cut crosses the component's surface at the root radius; that radius is
+// then a sub-strip line (every layer has a node where the tooth flanks meet the periodic
+// sides) and the tip circle a free linking side whose arc the flanks split.
+TEST_CASE("toothed disc: the teeth column has a sub-strip line on the root circle and its cut in a gap", "[decompose][gear]") {
+  const models::Fixture f = models::make_toothed_disc(12, 48);
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, true);
+  for (const Emr* e : {&r.fine, &r.coarse}) {
+    INFO((e == &r.fine ? "fine" : "coarse"));
+    const Column* teeth = nullptr;
+    for (const auto& col : e->columns)
+      if (col.order == 12) teeth = &col;
+    REQUIRE(teeth != nullptr);
+    REQUIRE(teeth->substrip_lines.size() == 1);
+    CHECK(teeth->substrip_lines[0] == Approx(20).margin(1e-6));  // the root radius (a vertex radius)
+    // The cut lies on the root arc (period 30 deg, root arc 0-15 deg of each period).
+    const double deg = std::fmod(teeth->theta0_rad * 180 / M_PI, 30.0);
+    CHECK(deg > 0.5);
+    CHECK(deg < 14.5);
+    CHECK(count_kind(*e, CellKind::kResidual) == 0);
+  }
+}
+
+namespace {
+
+/// mesh_emr on `e`, then the checks every complete mesh must pass; the hexes of each column are
+/// a multiple of its order (the master sector patterned). Returns the hex count.
+std::size_t check_complete_mesh(const char* what, const test::DecomposeRun& r, const Emr& e, bool quality = true) {
+  const EmrMeshResult m = mesh_emr(r.assembly, e, {});
+  std::string warnings;
+  for (const auto& w : m.warnings) warnings += w + "\n";
+  INFO(what << ": " << warnings);
+  CHECK(m.unmeshed_cells.empty());
+  const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
+  std::printf("%s: %zu hexes, min SJ %.3f, %.1f %% >= 0.5, volume %+.3f %%\n", what, m.mesh.hexes.size(),
+              c.check.min_scaled_jacobian, 100 * c.check.share_scaled_jacobian_ge_0_5, 100 * c.against.volume_deviation_rel);
+  CHECK(c.check.inverted == 0);
+  CHECK(c.check.duplicate_nodes == 0);
+  CHECK(c.check.overused_faces == 0);
+  CHECK(c.check.open_boundary_edges == 0);
+  CHECK(c.check.pieces == 1);
+  CHECK(c.check.min_scaled_jacobian > 0);
+  if (quality) {
+    CHECK(c.check.min_scaled_jacobian >= 0.3);
+    CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
+  }
+  CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
+  REQUIRE(m.mesh.cell_ids.size() == m.mesh.hexes.size());
+  for (const auto& col : e.columns) {
+    std::set<std::int32_t> cells;
+    for (const auto& s : col.segments) cells.insert(s.cell);
+    std::size_t n = 0;
+    for (std::int32_t id : m.mesh.cell_ids) n += cells.count(id);
+    INFO("column " << col.id << " C" << col.order << ": " << n << " hexes");
+    CHECK(n > 0);
+    CHECK(n % static_cast<std::size_t>(col.order) == 0);
+  }
+  return m.mesh.hexes.size();
+}
+
+}  // namespace
+
+// Coarse: complete and conformal too; its quality is the next test's.
+TEST_CASE("toothed disc: meshes complete, conformal and clean, the teeth included", "[decompose][gear][mesh]") {
+  const models::Fixture f = models::make_toothed_disc(12, 48);
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, true);
+  const std::size_t fine = check_complete_mesh("toothed disc fine", r, r.fine);
+  check_complete_mesh("toothed disc coarse", r, r.coarse, false);
+  // Deterministic: a second run gives the same mesh.
+  const EmrMeshResult a = mesh_emr(r.assembly, r.fine, {}), b = mesh_emr(r.assembly, r.fine, {});
+  CHECK(a.mesh.hexes.size() == fine);
+  CHECK(a.mesh.hexes == b.mesh.hexes);
+  CHECK(a.mesh.nodes == b.mesh.nodes);
+}
+
+// Known failure: the coarse intent's transition band beside the teeth column (r 15.1-19.1) is
+// L-shaped (the hub's step at r = 18, z 6-12 cuts into it): "transition band 0: side 1 is not
+// one curve; its row count is not fixed", min SJ 0.019 (the same before the teeth meshed).
+TEST_CASE("toothed disc: the coarse intent's mesh is clean", "[decompose][gear][mesh][!mayfail]") {
+  const models::Fixture f = models::make_toothed_disc(12, 48);
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, true);
+  check_complete_mesh("toothed disc coarse", r, r.coarse);
+}
+
+// The spur gear's C30 cut: the widest gap of the covering arc over one instance (a U: falling
+// flank, root land, rising flank) is the 1.5 deg tip land, narrower than the 4 deg list step,
+// and the node nearest it lay on a flank; the cut now goes to the list node farthest from every
+// flank facet, the root land's middle (a gap through void down to the root circle).
+TEST_CASE("mcad spur gear: the teeth's cut is in a gap, the root circle a sub-strip line", "[decompose][gear][real]") {
+  const test::DecomposeRun r =
+      test::run_decompose_file(test::shared_data("mcad_spur_gear/spur_gear.stl").string(), {}, true, false);
+  const Column* teeth = nullptr;
+  for (const auto& col : r.fine.columns)
+    if (col.order == 30) teeth = &col;
+  REQUIRE(teeth != nullptr);
+  INFO(teeth->note);
+  // Tooth middles at 0, 12, 24 deg, root lands 4.9-7.1 deg (+ 12 k).
+  const double deg = std::fmod(teeth->theta0_rad * 180 / M_PI + 360, 12.0);
+  CHECK(deg == Approx(6).margin(1.0));
+  REQUIRE(teeth->substrip_lines.size() == 1);
+  CHECK(teeth->substrip_lines[0] == Approx(23.11).margin(0.03));
+}
+
+// symhex mesh on the spur gear: the revolve cell (hub, bore, web rings, rim), the C6 holes'
+// column and the C30 teeth (before: the teeth were left out, "a feature of the section leaves
+// the master sector or crosses a linking side", volume -29.6 %).
+TEST_CASE("mcad spur gear: symhex mesh meshes it complete, the C30 teeth included", "[decompose][gear][real][cli]") {
   using Json = nlohmann::json;
   const auto out = test::fresh_dir("mesh_spur_gear") / "out";
   const auto r = test::run_symhex(
@@ -117,24 +227,20 @@ TEST_CASE("mcad spur gear: symhex mesh meshes the hub, web and rim and the C6 co
   std::printf("spur gear mesh: %d hexes, min SJ %.3f, %.1f %% >= 0.5, volume %.4f\n", check["hexahedra"].get<int>(),
               check["min_scaled_jacobian"].get<double>(), 100 * check["share_scaled_jacobian_ge_0_5"].get<double>(),
               check["volume_deviation_rel"].get<double>());
-  CHECK(check["hexahedra"].get<int>() >= 5000);
+  CHECK(rep["mesh"]["unmeshed_cells"].empty());
   CHECK(check["inverted"].get<int>() == 0);
   CHECK(check["duplicate_nodes"].get<int>() == 0);
   CHECK(check["overused_faces"].get<int>() == 0);
   CHECK(check["open_boundary_edges"].get<int>() == 0);
-  CHECK(check["min_scaled_jacobian"].get<double>() > 0.3);
+  CHECK(check["pieces"].get<int>() == 1);
+  CHECK(check["min_scaled_jacobian"].get<double>() >= 0.3);
   CHECK(check["share_scaled_jacobian_ge_0_5"].get<double>() >= 0.95);
-  // Left out: exactly the C30 sector cell; the mesh holds the other cells' volume (1 %).
-  REQUIRE(rep["mesh"]["unmeshed_cells"].size() == 1);
-  const int left_out = rep["mesh"]["unmeshed_cells"][0].get<int>();
-  double meshed = 0;
-  for (const auto& c : rep["cells"]) {
-    if (c["id"].get<int>() == left_out) {
-      CHECK(c["kind"] == "sector");
-      CHECK(c["order"].get<int>() == 30);
-    } else {
-      meshed += c["volume"].get<double>();
-    }
-  }
-  CHECK(rep["mesh"]["volume"].get<double>() == Approx(meshed).epsilon(0.01));
+  CHECK(std::abs(check["volume_deviation_rel"].get<double>()) <= 0.01);
+}
+
+TEST_CASE("mcad spur gear: every column's hexes are a multiple of its order, both intents", "[decompose][gear][real][mesh]") {
+  const test::DecomposeRun r =
+      test::run_decompose_file(test::shared_data("mcad_spur_gear/spur_gear.stl").string(), {}, true, true);
+  check_complete_mesh("spur gear fine", r, r.fine);
+  check_complete_mesh("spur gear coarse", r, r.coarse);
 }

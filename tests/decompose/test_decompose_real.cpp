@@ -217,8 +217,7 @@ TEST_CASE("kurbelwelle crankshaft: the sliver revolve cell is residual, warned a
 
 // mcad_spur_gear (30 straight teeth, 6 lightening holes): two axial sector columns, the holes'
 // C6 (r 9-19.1, z 0-6, the web with its holes) and the teeth's C30 (r 22.1-26.7, z 0-10), nothing residual.
-// (symhex mesh leaves both out for now: the holes' loops touch the master sector's boundary, the
-// teeth reach the free tip circle: the known gap of free linking sides with walls.)
+// (symhex mesh meshes both since session 8: test_decompose_gear.cpp.)
 TEST_CASE("mcad spur gear: a C6 column for the holes and a C30 column for the straight teeth", "[decompose][real]") {
   const Run r = decompose_files({"mcad_spur_gear/spur_gear.stl"});
   print_fractions("mcad_spur_gear", r.emr);
@@ -238,7 +237,9 @@ TEST_CASE("mcad spur gear: a C6 column for the holes and a C30 column for the st
       CHECK(c.strip_lo <= 23.2);
       CHECK(c.strip_hi == Approx(26.67).margin(0.1));
     }
-  CHECK(count_kind(r.emr, CellKind::kSector) == 2);
+  // 3: the C6 cell and the C30 column's two sub-strips (the root circle r 23.1 is a sub-strip
+  // line since its cut runs through a gap between teeth: docs/emr.md "Free tip circles").
+  CHECK(count_kind(r.emr, CellKind::kSector) == 3);
   CHECK(count_kind(r.emr, CellKind::kResidual) == 0);
   CHECK(r.emr.volume_fractions.residual == 0);
   check_volume_accounting(r);

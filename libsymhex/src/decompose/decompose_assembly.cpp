@@ -69,6 +69,10 @@ struct Feature {
   double other_lo = 0, other_hi = 0;    // the other coordinate's range of the footprint
   // Angular coverage of the master instance: [theta_lo, theta_lo + theta_width] (absolute).
   double theta_lo = 0, theta_width = kTwoPi;
+  // Per facet of the master instance that tells the angular extent: its smallest arc
+  // [lo, lo + width] (absolute). A sector cut strictly inside one of them (or a rotation of it
+  // by 2π/order) crosses the feature. Empty when the instances are not known.
+  std::vector<std::pair<double, double>> facet_arcs;
   std::vector<double> levels;           // transverse feature levels (z axial-like, r radial)
   double note_fold = -1;                // >= 0: its faces' image folds at this radius (below the outline)
   bool twisted = false;
@@ -279,8 +283,11 @@ void add_group_faces_on_outline(const Footprint& fp, const ComponentSymmetry& cs
 namespace {
 
 // One decomposition pass; `bands` (coarse intent) are inserted as transition cells.
+// `cut_lines` (per footprint, when given): sub-strip lines where the first pass's sector cut
+// crossed from material into void inside the column (find_cut_crossings).
 Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const MeridianArrangement& arr,
-                   const DecomposeOptions& options, const ProgressFn& progress, const std::vector<detail::BandPlan>& bands) {
+                   const DecomposeOptions& options, const ProgressFn& progress, const std::vector<detail::BandPlan>& bands,
+                   const std::map<std::int32_t, std::vector<double>>* cut_lines = nullptr) {
   if (cls.components.size() != assembly.components.size())
     throw InternalError("decompose_assembly: one classified component per assembly component expected");
   const Tolerance tol(assembly.bbox(), options.tolerance);
@@ -454,7 +461,10 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         const int f_id0 = cs.triangle_face[t];
         // r = const facets (a bore or rim cut by the feature) do not tell its angular extent.
         if (f_id0 < static_cast<int>(cs.faces.size()) && cs.faces[f_id0].instance <= 0 && std::abs(dot(n, er)) <= 0.995) {
-          for (int k = 0; k < 3; ++k) master_theta.push_back(frame.to_cylindrical(mesh.vertices[T[k]]).theta);
+          std::vector<double> th3;
+          for (int k = 0; k < 3; ++k) th3.push_back(frame.to_cylindrical(mesh.vertices[T[k]]).theta);
+          master_theta.insert(master_theta.end(), th3.begin(), th3.end());
+          ft.facet_arcs.push_back(covering_arc(th3));
           samples.push_back({cc0.z, cc0.r, cc0.theta, A});
         }
         continue;
@@ -467,7 +477,10 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
       const int f_id = cs.triangle_face[t];
       const bool master = f_id < static_cast<int>(cs.faces.size()) && cs.faces[f_id].instance <= 0;
       if (master) {
-        for (int k = 0; k < 3; ++k) master_theta.push_back(frame.to_cylindrical(mesh.vertices[T[k]]).theta);
+        std::vector<double> th3;
+        for (int k = 0; k < 3; ++k) th3.push_back(frame.to_cylindrical(mesh.vertices[T[k]]).theta);
+        master_theta.insert(master_theta.end(), th3.begin(), th3.end());
+        ft.facet_arcs.push_back(covering_arc(th3));
         const Cylindrical cc = frame.to_cylindrical((a + b + c) / 3.0);
         samples.push_back({cc.z, cc.r, cc.theta, A});
       }
@@ -508,7 +521,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     }
     // Angular coverage: the smallest arc over the master instance (all triangles when the
     // instances are not known).
-    if (master_theta.empty())
+    if (master_theta.empty())  // (facet_arcs stay empty: no crossing test for this feature)
       for (std::size_t t : tris)
         for (int k = 0; k < 3; ++k) master_theta.push_back(frame.to_cylindrical(mesh.vertices[mesh.triangles[t][k]]).theta);
     const auto arc = covering_arc(master_theta);
@@ -735,6 +748,31 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         } else {
           cols[i] = raw[i];  // widening would put material beside void in the column: kept as it was
           cols[i].note += "strip not widened (a free surface or interface would pass through the column); ";
+        }
+      }
+      // The first pass's sector cut crossed from material into void inside the strip (teeth
+      // reaching a free tip circle, cut in a gap: the root circle): the crossing is a sub-strip
+      // line, so every layer has a node where the section's walls meet the periodic sides.
+      if (cut_lines && !cols[i].radial_strip) {
+        const double lt = std::max(eps, tol.contact_abs());
+        std::vector<double> add;
+        for (auto fi : cols[i].features)
+          if (const auto it = cut_lines->find(features[fi].footprint); it != cut_lines->end())
+            for (double l : it->second) {
+              bool known = !(l > cols[i].strip_lo + lt && l < cols[i].strip_hi - lt);
+              for (double o : cols[i].substrips) known = known || std::abs(o - l) <= lt;
+              for (double o : add) known = known || std::abs(o - l) <= lt;
+              if (!known) add.push_back(l);
+            }
+        if (!add.empty()) {
+          std::ostringstream n;
+          n << "the sector cut runs through void beyond r";
+          for (double l : add) n << " " << l;
+          n << " (a gap reaching the free side): sub-strip line(s) there; ";
+          cols[i].substrips.insert(cols[i].substrips.end(), add.begin(), add.end());
+          std::sort(cols[i].substrips.begin(), cols[i].substrips.end());
+          extent_union(cols[i], raw[i].ext_lo, raw[i].ext_hi);
+          cols[i].note += n.str();
         }
       }
     }
@@ -1333,6 +1371,23 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     col.reflected = false;
     (void)dth;
   }
+  // How far (radians) θ lies from every facet arc of the column's features (and their
+  // rotations by 2π/order): <= 0 when θ is strictly inside one (the cut crosses a feature);
+  // a large value when no feature tells its facets.
+  auto cut_clearance = [&](const Column& col, double theta) {
+    double clear = 1e300;
+    for (auto fp : col.footprints)
+      for (const auto& ft : features) {
+        if (ft.footprint != fp) continue;
+        const double step = kTwoPi / std::max(1, ft.order);
+        for (const auto& [lo, w] : ft.facet_arcs)
+          for (int j = 0; j < ft.order; ++j) {
+            const double d = wrap_2pi(theta - (lo + j * step));
+            clear = std::min(clear, d < w ? -std::min(d, w - d) : std::min(d - w, kTwoPi - d));
+          }
+      }
+    return clear;
+  };
   // Mirror test at the gaps' middles (test_mirror_symmetry.h): reflected columns, multiplier × 2.
   detail::SurfaceDistanceCache mirror_surfaces(assembly);
   std::vector<double> mirror_theta0;
@@ -1349,7 +1404,32 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         phased = true;
       } else {
         const double j = std::round((col.theta0_rad - ag.phase_rad) / dth);
+        const double mid = col.theta0_rad;
         col.theta0_rad = wrap_2pi(ag.phase_rad + j * dth);
+        // The nearest list node may lie on the feature when its gap is narrower than a list
+        // step (the spur gear's C30 teeth: the gap between the flanks of one instance's U is a
+        // 1.5 deg tip land, the list steps 4 deg, and the node 2 deg off is on a flank). Then
+        // the list node of one period round the gap's middle that is farthest from every facet
+        // of the column's features (ties: nearest the middle, then lowest index).
+        if (cut_clearance(col, col.theta0_rad) <= 0) {
+          const std::int32_t per_period = std::max(1, ag.divisions / std::max(1, col.order));
+          double best_c = 0, best_d = 1e300, best_t = col.theta0_rad;
+          for (std::int32_t q = -per_period; q <= per_period; ++q) {
+            const double t = ag.phase_rad + (j + q) * dth, c = cut_clearance(col, t), d = std::abs(t - mid);
+            if (c > best_c + 1e-12 || (c > 0 && std::abs(c - best_c) <= 1e-12 && d < best_d - 1e-12)) {
+              best_c = c;
+              best_d = d;
+              best_t = t;
+            }
+          }
+          if (best_c > 0) {
+            std::ostringstream n;
+            n << "sector cut moved from the list node " << col.theta0_rad << " (on a facet of a feature) to " << wrap_2pi(best_t)
+              << " (" << best_c * 180 / M_PI << " deg clear of every facet); ";
+            col.note += n.str();
+            col.theta0_rad = wrap_2pi(best_t);
+          }
+        }
       }
     }
   }
@@ -1410,10 +1490,30 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
 Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, const MeridianArrangement& arr,
                        const DecomposeOptions& options, const ProgressFn& progress) {
   Emr emr = decompose_pass(assembly, cls, arr, options, progress, {});
-  if (options.intent != SimulationIntent::kCoarse) return emr;
   const Tolerance tol(assembly.bbox(), options.tolerance);
+  // Sector cuts that cross from material into void inside a column (teeth cut in a gap):
+  // decomposed again with those crossings as sub-strip lines (same features, orders and cuts).
+  std::map<std::int32_t, std::vector<double>> cut_lines;
+  {
+    const double lt = std::max({tol.contact_abs(), tol.floor_abs() * 10, 1e-9 * tol.diagonal()});
+    const auto crossings = detail::find_cut_crossings(assembly, emr, tol.contact_abs());
+    bool fresh = false;
+    for (std::size_t c = 0; c < crossings.size(); ++c)
+      for (double r : crossings[c]) {
+        bool known = false;
+        for (double o : emr.columns[c].substrip_lines) known = known || std::abs(o - r) <= lt;
+        if (known) continue;
+        fresh = true;
+        for (auto fp : emr.columns[c].footprints) cut_lines[fp].push_back(r);
+      }
+    if (!fresh) cut_lines.clear();
+  }
+  const auto* lines = cut_lines.empty() ? nullptr : &cut_lines;
+  if (lines) emr = decompose_pass(assembly, cls, arr, options, progress, {}, lines);
+  if (options.intent != SimulationIntent::kCoarse) return emr;
   return detail::insert_transition_bands(
-      std::move(emr), [&](const std::vector<detail::BandPlan>& b) { return decompose_pass(assembly, cls, arr, options, progress, b); },
+      std::move(emr),
+      [&](const std::vector<detail::BandPlan>& b) { return decompose_pass(assembly, cls, arr, options, progress, b, lines); },
       std::max({tol.contact_abs(), tol.floor_abs() * 10, 1e-9 * tol.diagonal()}));
 }
 

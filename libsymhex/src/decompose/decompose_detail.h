@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "symhex/core/assembly.h"
 #include "symhex/decompose/emr.h"
 #include "symhex/meridian/meridian_arrangement.h"
 
@@ -73,6 +74,13 @@ struct MergeLine {
 /// the two would be a kinked linking side. Returns the number of points moved.
 int merge_line_vertices(std::vector<Vec2>& vertices, std::vector<CutSegment>& cuts, const std::vector<MergeLine>& lines,
                         double tol_abs);
+
+/// Per column of `emr` (axial sweep, no residual segment): the radii inside its strip (farther
+/// than max(tol_abs, 2 % of the strip width) from its lines) at which the radial line of its
+/// sector cut θ0 crosses the surface of exactly one of its components (material beside void),
+/// the same within tol_abs at 1/4, 1/2 and 3/4 of its length; empty when there are none or
+/// they differ along it. Teeth reaching a free tip circle, cut in a gap: the root circle.
+std::vector<std::vector<double>> find_cut_crossings(const Assembly& assembly, const Emr& emr, double tol_abs);
 
 /// Even-odd point-in-loops test.
 bool point_in_loops(const std::vector<std::vector<Vec2>>& loops, const Vec2& p);

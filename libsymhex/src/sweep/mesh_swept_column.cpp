@@ -376,8 +376,12 @@ constexpr int kArc0 = -1, kArc1 = -2;
 // within `d` of one: hugging the line, i.e. the free surface or interface along it), each
 // with its ends moved onto the line it leaves / reaches. Returns false when a piece starts or
 // ends away from every line (it then leaves the sector or crosses a linking side).
+// `hug_r` (when given): per line, its radius over the layer's length. A run off the line
+// between two points on the same line that stays within the chord sagitta r (1 - cos(Δθ/2))
+// of its angular span Δθ (at most classify's default facet span, 20 deg) is a faceted circle's
+// chords (a tooth's tip land, a root arc of one facet), so it hugs the line too.
 bool split_at_lines(const SectionCurve& c, const std::vector<double>& hug_s, double d, std::vector<std::vector<Vec2>>& out,
-                    std::vector<std::array<int, 2>>& ends) {
+                    std::vector<std::array<int, 2>>& ends, const std::vector<double>* hug_r = nullptr) {
   auto line_of = [&](const Vec2& p) {
     int best = -1;
     double bd = d;
@@ -394,6 +398,16 @@ bool split_at_lines(const SectionCurve& c, const std::vector<double>& hug_s, dou
     std::size_t j = i;
     while (j < P.size() && line_of(P[j]) < 0) ++j;
     if (j == P.size()) return false;
+    if (const int a = line_of(P[i - 1]); hug_r && a == line_of(P[j])) {
+      const double span = std::abs(P[j].y - P[i - 1].y);
+      const double bound = d + (*hug_r)[a] * (1 - std::cos(0.5 * span));
+      bool chords = span <= 20.0 * M_PI / 180.0;
+      for (std::size_t k = i; chords && k < j; ++k) chords = std::abs(P[k].x - hug_s[a]) <= bound;
+      if (chords) {
+        i = j;
+        continue;
+      }
+    }
     std::vector<Vec2> piece(P.begin() + static_cast<long>(i) - 1, P.begin() + static_cast<long>(j) + 1);
     const int a = line_of(piece.front()), b = line_of(piece.back());
     piece.front().x = hug_s[a];
@@ -599,12 +613,19 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     }
     if (input.free_sides[0]) { hug_s.push_back(0.0); hug_line.push_back(kArc0); }
     if (input.free_sides[1]) { hug_s.push_back(1.0); hug_line.push_back(kArc1); }
+    std::vector<double> hug_r;  // per hug_s: the line's radius over the layer's length (chord sagittae)
+    {
+      double len = 0;
+      for (std::size_t i = 1; i < mid.size(); ++i) len += norm(mid[i] - mid[i - 1]);
+      for (int code : hug_line)
+        hug_r.push_back((code >= 0 ? mid[input.substrip_nodes[code]].x : code == kArc0 ? mid.front().x : mid.back().x) / len);
+    }
     auto line_u = [&](int code) { return code >= 0 ? plane.U[input.substrip_nodes[code]] : code == kArc0 ? U0 : UC; };
     for (const SectionCurve& c : curves) {
       if (!c.closed && !hug_s.empty() && !hugs_linking_side(c, mid)) {
         std::vector<std::vector<Vec2>> pieces;
         std::vector<std::array<int, 2>> ends;
-        if (!split_at_lines(c, hug_s, 0.01, pieces, ends))
+        if (!split_at_lines(c, hug_s, 0.01, pieces, ends, &hug_r))
           throw GeometryError(name + ": component '" + comp.name + "' in segment " + std::to_string(g) +
                               ": a feature of the section leaves the master sector or crosses a linking side (near s = " +
                               std::to_string(c.points.front().x) + ", θ = " + std::to_string(c.points.front().y) + ")");
