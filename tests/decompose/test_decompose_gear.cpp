@@ -3,6 +3,7 @@
 // every cell's volume is its own material's, not a neighbour's flux.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "models/fixtures.h"
+#include "models/models.h"
 #include "support/decompose_run.h"
 #include "support/test_support.h"
 #include "symhex/check/check_hex_mesh.h"
@@ -243,4 +245,29 @@ TEST_CASE("mcad spur gear: every column's hexes are a multiple of its order, bot
       test::run_decompose_file(test::shared_data("mcad_spur_gear/spur_gear.stl").string(), {}, true, true);
   check_complete_mesh("spur gear fine", r, r.fine);
   check_complete_mesh("spur gear coarse", r, r.coarse);
+}
+
+namespace {
+
+/// A castellated ring: r 20-30, z 0-10, with `n` rectangular teeth on its top face (z 10-14),
+/// each half a period wide, on a cylindrical grid of 96 divisions.
+TriangleMesh make_castellated_ring(int n, int divisions = 96) {
+  models::CylindricalGrid g(divisions, {20, 30}, {0, 10, 14});
+  g.set(0, divisions, 0, 1, 0, 1, true);
+  const int period = divisions / n;
+  for (int k = 0; k < n; ++k) g.set(k * period, period / 2, 0, 1, 1, 2, true);
+  return models::mesh_cylindrical_grid(g);
+}
+
+}  // namespace
+
+TEST_CASE("castellated ring: the teeth on its axial face (a free cap) mesh complete", "[decompose][gear][mesh]") {
+  const TriangleMesh ring = make_castellated_ring(8);
+  if (const char* out = std::getenv("SYMHEX_TEST_OBJ_DIR"))
+    models::write_obj(std::string(out) + "/castellated_ring.obj", {Component{"castellated_ring", "", 0, ring}});
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(ring, "castellated_ring"), {}, true, true);
+  for (const auto& c : r.fine.columns) std::printf("castellated ring: column C%d %s\n", c.order, c.note.c_str());
+  CHECK(count_kind(r.fine, CellKind::kResidual) == 0);
+  check_complete_mesh("castellated ring fine", r, r.fine);
+  check_complete_mesh("castellated ring coarse", r, r.coarse);
 }

@@ -73,6 +73,7 @@ struct Feature {
   // [lo, lo + width] (absolute). A sector cut strictly inside one of them (or a rotation of it
   // by 2π/order) crosses the feature. Empty when the instances are not known.
   std::vector<std::pair<double, double>> facet_arcs;
+  std::vector<char> facet_is_cap;  ///< per facet arc: the facet is normal to e_z (z = const)
   std::vector<double> levels;           // transverse feature levels (z axial-like, r radial)
   double note_fold = -1;                // >= 0: its faces' image folds at this radius (below the outline)
   bool twisted = false;
@@ -465,6 +466,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
           for (int k = 0; k < 3; ++k) th3.push_back(frame.to_cylindrical(mesh.vertices[T[k]]).theta);
           master_theta.insert(master_theta.end(), th3.begin(), th3.end());
           ft.facet_arcs.push_back(covering_arc(th3));
+          ft.facet_is_cap.push_back(nz > 0.995);
           samples.push_back({cc0.z, cc0.r, cc0.theta, A});
         }
         continue;
@@ -481,6 +483,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         for (int k = 0; k < 3; ++k) th3.push_back(frame.to_cylindrical(mesh.vertices[T[k]]).theta);
         master_theta.insert(master_theta.end(), th3.begin(), th3.end());
         ft.facet_arcs.push_back(covering_arc(th3));
+        ft.facet_is_cap.push_back(0);
         const Cylindrical cc = frame.to_cylindrical((a + b + c) / 3.0);
         samples.push_back({cc.z, cc.r, cc.theta, A});
       }
@@ -1328,6 +1331,28 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     }
     ag.phase_rad = 0;
   }
+  // How far (radians) θ lies from every facet arc of the column's features (and their
+  // rotations by 2π/order): <= 0 when θ is strictly inside one (the cut crosses a feature);
+  // a large value when no feature tells its facets. z = const facets do not count for axial
+  // columns (the cut is a θ = const plane along z: it crosses such a face as a level does).
+  auto cut_clearance = [&](const Column& col, double theta) {
+    double clear = 1e300;
+    for (auto fp : col.footprints)
+      for (const auto& ft : features) {
+        if (ft.footprint != fp) continue;
+        const double step = kTwoPi / std::max(1, ft.order);
+        for (std::size_t a = 0; a < ft.facet_arcs.size(); ++a) {
+          // A z = const facet (a slot's bottom, a tooth's top) does not stop an axial cut.
+          if (!col.radial_strip && ft.facet_is_cap[a]) continue;
+          const auto [lo, w] = ft.facet_arcs[a];
+          for (int j = 0; j < ft.order; ++j) {
+            const double d = wrap_2pi(theta - (lo + j * step));
+            clear = std::min(clear, d < w ? -std::min(d, w - d) : std::min(d - w, kTwoPi - d));
+          }
+        }
+      }
+    return clear;
+  };
   // Sector cuts: theta0 on a list node inside an angular gap common to every feature of the column.
   for (auto& col : emr.columns) {
     if (col.angular_group < 0) continue;
@@ -1362,7 +1387,23 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     const double dth = kTwoPi / ag.divisions;
     double mid = best_lo + 0.5 * best_w;
     if (best_w <= 0) {
-      emr.warnings.push_back("column " + std::to_string(col.id) + ": no angular gap common to its features; the sector cut crosses a feature");
+      // The covering arcs fill the period (a castellated ring: the teeth's tops and the slots'
+      // bottoms are one instance). The gaps between the facet arcs that stop the cut (walls, not
+      // z = const caps for an axial column): the angle of one period farthest from them.
+      double best_c = 0;
+      const int samples = 720;
+      for (int q = 0; q < samples; ++q) {
+        const double t = (q + 0.5) * period / samples, c = cut_clearance(col, t);
+        if (c > best_c + 1e-12) { best_c = c; mid = t; }
+      }
+      if (best_c > 0 && best_c < 1e299) {
+        std::ostringstream n;
+        n << "no angular gap common to its features' covering arcs: cut between their walls at " << mid << " (" << best_c * 180 / M_PI
+          << " deg clear); ";
+        col.note += n.str();
+      } else {
+        emr.warnings.push_back("column " + std::to_string(col.id) + ": no angular gap common to its features; the sector cut crosses a feature");
+      }
     }
     // Phase of the group from the first column; the others snap to a list node.
     if (col.id == emr.groups[col.angular_group].cells.empty() ? false : false) {}
@@ -1371,23 +1412,6 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     col.reflected = false;
     (void)dth;
   }
-  // How far (radians) θ lies from every facet arc of the column's features (and their
-  // rotations by 2π/order): <= 0 when θ is strictly inside one (the cut crosses a feature);
-  // a large value when no feature tells its facets.
-  auto cut_clearance = [&](const Column& col, double theta) {
-    double clear = 1e300;
-    for (auto fp : col.footprints)
-      for (const auto& ft : features) {
-        if (ft.footprint != fp) continue;
-        const double step = kTwoPi / std::max(1, ft.order);
-        for (const auto& [lo, w] : ft.facet_arcs)
-          for (int j = 0; j < ft.order; ++j) {
-            const double d = wrap_2pi(theta - (lo + j * step));
-            clear = std::min(clear, d < w ? -std::min(d, w - d) : std::min(d - w, kTwoPi - d));
-          }
-      }
-    return clear;
-  };
   // Mirror test at the gaps' middles (test_mirror_symmetry.h): reflected columns, multiplier × 2.
   detail::SurfaceDistanceCache mirror_surfaces(assembly);
   std::vector<double> mirror_theta0;
