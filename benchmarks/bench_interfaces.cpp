@@ -13,7 +13,9 @@
 // with `nef` the default method, predicates + Nef; --dump CASE [nef]: every field of the result, %.17g, for
 // comparing two builds; `whole` after CASE: use_zone_symmetry, merge_coplanar_facets and clip_zone_submesh false,
 // session 5's algorithm; `wholeclip`: clip_zone_submesh false only, each side's whole mesh clipped to the Nef zone;
-// --dump prints `clip_fallbacks i j n` per Nef interface: sides whose local clip fell back to the whole mesh)
+// --dump prints `clip_fallbacks i j n` per Nef interface: sides whose local clip failed (no Nef then);
+// `nefref` after CASE: planar_contact false, the exact contact by Nef_polyhedron_3 as before session 8; --dump prints
+// `exact_contact i j planar|nef` per exact interface: which of the two computed it)
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
@@ -174,7 +176,12 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
   };
   row("stage_predicates", timed_stage(po, false),
       "find_interfaces, predicate path only (zone symmetry on, the default options otherwise)");
-  row("stage_nef", timed_stage(InterfaceOptions{}, true), "find_interfaces, predicates + Nef on the master sector zone");
+  row("stage_nef", timed_stage(InterfaceOptions{}, true),
+      "find_interfaces, the default: predicates + the exact contact on the master sector zone (planar patches)");
+  InterfaceOptions nef_polyhedra;
+  nef_polyhedra.planar_contact = false;
+  row("stage_nef_polyhedra", timed_stage(nef_polyhedra, false),
+      "find_interfaces, predicates + Nef_polyhedron_3 on the master sector zone (planar_contact = false, session 7)");
   InterfaceOptions whole_clip;
   whole_clip.clip_zone_submesh = false;
   row("stage_nef_whole_clip", timed_stage(whole_clip, false),
@@ -214,8 +221,9 @@ int main(int argc, char** argv) {
   if (argc > 2 && (std::string(argv[1]) == "--profile" || std::string(argv[1]) == "--dump")) {
     const bool dump = std::string(argv[1]) == "--dump";
     const std::string c = argv[2];
-    bool nef = false, whole = false, whole_clip = false;
+    bool nef = false, whole = false, whole_clip = false, nef_reference = false;
     for (int k = 3; k < argc; ++k) {
+      nef_reference = nef_reference || std::string(argv[k]) == "nefref";
       nef = nef || std::string(argv[k]) == "nef";
       whole = whole || std::string(argv[k]) == "whole";
       whole_clip = whole_clip || std::string(argv[k]) == "wholeclip";
@@ -233,6 +241,7 @@ int main(int argc, char** argv) {
     po.use_zone_symmetry = !whole;
     po.merge_coplanar_facets = !whole;
     po.clip_zone_submesh = !whole && !whole_clip;
+    po.planar_contact = !whole && !nef_reference;
     const double c0 = cpu_now();
     InterfaceResult r = find_interfaces(a, cls, arr, po);
     double area = 0;
@@ -249,6 +258,10 @@ int main(int argc, char** argv) {
       for (const auto& i : r.interfaces)
         if (i.area_nef >= 0)
           std::printf("clip_fallbacks %d %d %d\n", i.components[0], i.components[1], i.nef_clip_fallbacks);
+      // Which path computed the exact contact (absent in older builds).
+      for (const auto& i : r.interfaces)
+        if (i.area_nef >= 0)
+          std::printf("exact_contact %d %d %s\n", i.components[0], i.components[1], i.nef_polyhedra ? "nef" : "planar");
       std::printf("tolerance %.17g contact_triangles %lld\n", r.contact_tolerance_abs,
                   static_cast<long long>(r.contact_triangles));
       for (const auto& i : r.interfaces) {

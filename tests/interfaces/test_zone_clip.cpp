@@ -4,7 +4,9 @@
 // volume and area), while PMP::clip with do_not_modify on the prism (the whole-mesh path) gives
 // the open surface of the mesh inside the prism only (its volume is not the solid's); on
 // hub_casing, discs_c10_c4, engine5 and the lug contact the Nef interfaces are the same (area_nef
-// bit for bit, imprints, patches, loops) with no fallback to the whole mesh.
+// bit for bit, imprints, patches, loops) and no local clip fails. A local clip that fails a check
+// gives the zone no Nef (an error path: the predicate result is kept), never the open surface.
+// (The Nef path is asked for explicitly: by default the planar path computes the exact contact.)
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
@@ -35,6 +37,7 @@ int check_clips(const Assembly& a) {
   const ClassifyResult cls = classify_assembly(a, Axis{});
   const MeridianArrangement arr = build_meridian_arrangement(a, cls.axis, make_meridian_inputs(cls));
   InterfaceOptions o;
+  o.planar_contact = false;  // the clips are the Nef path's
   const InterfaceResult local = find_interfaces(a, cls, arr, o);
   o.clip_zone_submesh = false;
   const InterfaceResult whole = find_interfaces(a, cls, arr, o);
@@ -142,6 +145,35 @@ TEST_CASE("local zone clip of a cube: a box and a wedge prism give the closed-fo
   REQUIRE(c.local_ok[0]);
   const double ro = z.r1 / std::cos(0.3);
   CHECK(c.volume_local[0] == Approx(0.5 * std::sin(0.6) * (ro * ro - 0.04)).epsilon(1e-12));
+}
+
+TEST_CASE("local zone clip failing a check: the zone gets no Nef, with the reason", "[interfaces]") {
+  TriangleMesh cube;
+  for (int i = 0; i < 8; ++i) cube.vertices.push_back({(i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0});
+  cube.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                    {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  detail::NefZone z;
+  z.a = &cube;
+  z.b = &cube;
+  z.origin = {0, 0, 0};
+  z.e_x = {1, 0, 0};
+  z.e_y = {0, 1, 0};
+  z.e_z = {0, 0, 1};
+  z.r1 = 0.5 / 1.01;
+  z.alpha = 7;
+  z.z0 = -1;  // the prism's bottom on the cube's bottom face: only that face is in the prism
+  z.z1 = 0.5;
+  const detail::NefContact c = detail::compute_nef_contact(z);
+  INFO(c.problem);
+  CHECK_FALSE(c.ok);
+  CHECK(c.clip_fallbacks == 1);
+  CHECK(c.problem.rfind("the local zone clip failed: ", 0) == 0);
+  CHECK(c.problem == "the local zone clip failed: " + c.fallback_reason);
+  CHECK(c.fallback_reason == "no face of the submesh lies inside the prism");
+  z.clip_submesh = false;  // the reference: the whole mesh's surface inside the prism, no check
+  const detail::NefContact w = detail::compute_nef_contact(z);
+  CHECK(w.ok);
+  CHECK(w.clip_fallbacks == 0);
 }
 
 TEST_CASE("has_closed_edges: a closed mesh, one with a hole, one with a flipped triangle", "[interfaces]") {

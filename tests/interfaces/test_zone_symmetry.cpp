@@ -122,6 +122,7 @@ TEST_CASE("coplanar merge before Nef: far fewer Nef facets, the same area", "[in
   const ClassifyResult cls = classify_assembly(a, Axis{});
   const MeridianArrangement arr = build_meridian_arrangement(a, cls.axis, make_meridian_inputs(cls));
   InterfaceOptions o;
+  o.planar_contact = false;  // the merge is the Nef path's (by default the planar path needs no Nef)
   const InterfaceResult merged = find_interfaces(a, cls, arr, o);
   o.merge_coplanar_facets = false;
   const InterfaceResult plain = find_interfaces(a, cls, arr, o);

@@ -220,3 +220,59 @@ PieceLoops extract_imprint_loops(const std::vector<std::vector<Vec3>>& polygons,
 }
 
 }  // namespace symhex::detail
+
+namespace symhex::detail {
+
+std::vector<std::size_t> summarise_contact_facets(std::vector<std::vector<std::vector<int>>>& cycles,
+                                                  const std::vector<Vec3>& vertex_pos, NefContact& out,
+                                                  std::vector<std::array<double, 6>>& boxes) {
+  const std::size_t nf = cycles.size();
+  out.facets_2d = static_cast<std::int32_t>(nf);
+  for (auto& facet : cycles) {
+    for (auto& ids : facet) std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
+    std::sort(facet.begin(), facet.end());
+  }
+  std::vector<std::size_t> order(nf);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cycles[x] < cycles[y]; });
+  // Edges of the 2D part (as sorted id pairs): how many facets use each, and which.
+  std::map<std::pair<int, int>, std::vector<int>> edge_facets;
+  boxes.assign(nf, {1e300, 1e300, 1e300, -1e300, -1e300, -1e300});
+  for (std::size_t rank = 0; rank < nf; ++rank) {
+    Vec3 area_vec{0, 0, 0};
+    std::array<double, 6>& box = boxes[rank];
+    for (const auto& ids : cycles[order[rank]]) {
+      for (std::size_t i = 0; i < ids.size(); ++i) {
+        const int u = ids[i], v = ids[(i + 1) % ids.size()];
+        edge_facets[std::minmax(u, v)].push_back(static_cast<int>(rank));
+        const Vec3& p = vertex_pos[u];
+        area_vec += cross(p, vertex_pos[v]);
+        for (int c = 0; c < 3; ++c) {
+          box[c] = std::min(box[c], p[c]);
+          box[c + 3] = std::max(box[c + 3], p[c]);
+        }
+      }
+    }
+    out.area += 0.5 * norm(area_vec);
+  }
+  UnionFind patches(static_cast<int>(nf));
+  std::vector<std::pair<int, int>> boundary;  // edges used by one facet, in id order
+  for (const auto& [e, fs] : edge_facets) {
+    for (std::size_t i = 1; i < fs.size(); ++i) patches.unite(fs[0], fs[i]);
+    if (fs.size() == 1) boundary.push_back(e);
+  }
+  std::vector<int> roots;
+  for (std::size_t k = 0; k < nf; ++k) roots.push_back(patches.find(static_cast<int>(k)));
+  std::sort(roots.begin(), roots.end());
+  out.patches = static_cast<int>(std::unique(roots.begin(), roots.end()) - roots.begin());
+  for (const SegmentChain& c : chain_segments(boundary)) {
+    std::vector<Vec3> line;
+    for (int v : c.vertices) line.push_back(vertex_pos[v]);
+    out.polylines.push_back(std::move(line));
+    out.closed.push_back(c.closed);
+  }
+  out.loops = static_cast<int>(out.polylines.size());
+  return order;
+}
+
+}  // namespace symhex::detail

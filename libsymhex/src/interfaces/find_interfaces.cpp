@@ -842,7 +842,16 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
       }
       if (sector_order > 1) estimate /= sector_order;
       if (estimate <= options.max_nef_facets) {
-        const detail::NefContact nef = detail::compute_nef_contact(nz);
+        // The planar patch intersection gives Nef's 2D part of A ∩ B without Nef (closed sides only,
+        // as the Nef path's local clip); a zone it declines goes to Nef.
+        detail::NefContact nef;
+        bool planar = false;
+        if (options.planar_contact && nz.a_closed > 0 && nz.b_closed > 0) {
+          nef = detail::compute_planar_contact(nz);
+          planar = nef.ok;
+        }
+        if (!planar) nef = detail::compute_nef_contact(nz);
+        in.nef_polyhedra = !planar;
         in.nef_seconds = nef.seconds;
         in.nef_facets = nef.input_facets;
         in.nef_clip_fallbacks = nef.clip_fallbacks;

@@ -137,8 +137,8 @@ struct NefZone {
   std::vector<std::int32_t> candidates_a, candidates_b;  ///< triangles to map faces back to
   /// Merge exactly coplanar adjacent faces of the clipped solids into polygons before Nef.
   bool merge_coplanar = true;
-  /// Clip from the triangles meeting the prism (clip_zone_locally); false, or when its checks
-  /// fail: PMP::clip of the whole mesh.
+  /// Clip from the triangles meeting the prism (clip_zone_locally; a side whose checks fail gives
+  /// ok = false, no Nef); false: PMP::clip of the whole mesh (its open surface inside the prism).
   bool clip_submesh = true;
   /// Whether each side is a closed surface (has_closed_edges): -1 not known (measured here).
   int a_closed = -1, b_closed = -1;
@@ -154,11 +154,34 @@ struct NefContact {
   std::vector<std::int32_t> triangles_a, triangles_b;  ///< candidates lying on a 2D facet
   std::int64_t input_facets = 0;    ///< facets given to Nef (after the coplanar merge)
   std::int64_t clipped_facets = 0;  ///< facets of the two clipped solids (before it)
-  std::int32_t clip_fallbacks = 0;  ///< sides clipped as whole meshes because the local clip failed
+  std::int32_t clip_fallbacks = 0;  ///< sides whose local clip failed (then ok = false: no Nef)
   std::string fallback_reason;      ///< the first local clip's failure
   double seconds = 0;
 };
 NefContact compute_nef_contact(const NefZone& zone);
+
+/// The same contact as compute_nef_contact (the 2D part of A ∩ B of the zone's prism) without
+/// Nef: both sides' exactly coplanar edge-connected patches among the triangles meeting the
+/// prism's box, each pair of patches on one plane with opposite normals intersected with the
+/// prism's section of that plane (CGAL Polygon_set_2, exact), collinear vertices dropped as Nef's
+/// simplification does, then the facets summarised as the Nef path does (summarise_contact_facets).
+/// ok = false with `problem` when a patch cannot be taken (a patch boundary that is no set of loops,
+/// a degenerate triangle): the caller runs Nef. input_facets = 0 (no Nef input).
+NefContact compute_planar_contact(const NefZone& zone);
+
+/// The zone's prism (both exact paths): the corners of its base polygon (CCW about e_z) at z0
+/// (`lo`) and at z1 (`hi`), model coordinates.
+void make_zone_prism_corners(const NefZone& zone, std::vector<Vec3>& lo, std::vector<Vec3>& hi);
+
+/// The contact's summary from its 2D facets, shared by both exact paths: `cycles[f]` the vertex-id
+/// cycles of facet f (ids in exact lexicographic order of the points, `vertex_pos` their doubles).
+/// Each cycle is started at its smallest id, the cycles of a facet sorted, the facets sorted by
+/// their cycles; sets out.area (facets summed in that order), out.facets_2d, out.patches (facets
+/// sharing an edge), out.polylines / closed / loops (edges used by one facet, chain_segments in id
+/// order). Returns the facet order (rank -> f); boxes[rank] = {min xyz, max xyz} of that facet.
+std::vector<std::size_t> summarise_contact_facets(std::vector<std::vector<std::vector<int>>>& cycles,
+                                                  const std::vector<Vec3>& vertex_pos, NefContact& out,
+                                                  std::vector<std::array<double, 6>>& boxes);
 
 /// Every directed edge of the mesh used by exactly one triangle and its reverse by exactly one
 /// (a closed, consistently oriented surface; what PMP::clip's closed input needs). Linear time.
@@ -171,8 +194,6 @@ struct ZoneClipComparison {
   std::string problem;                ///< why not, or why a clip failed
   double volume_local[2] = {0, 0}, volume_whole[2] = {0, 0};
   double area_local[2] = {0, 0}, area_whole[2] = {0, 0};
-  bool same_volume[2] = {false, false};  ///< exactly equal volumes (exact arithmetic)
-  bool same_solid[2] = {false, false};   ///< equal point sets (Nef symmetric difference empty)
   std::int64_t faces_local[2] = {0, 0}, faces_whole[2] = {0, 0};
 };
 ZoneClipComparison compare_zone_clips(const NefZone& zone);

@@ -39,6 +39,13 @@ EK::Point_3 to_epoint(const Vec3& v) { return {v.x, v.y, v.z}; }
 Vec3 to_vec(const EK::Point_3& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
+// The double of an exact point from its exact value (CGAL::exact refines the approximation, which
+// to_double otherwise takes as it is, up to 1e-5 relative): the same doubles whatever construction
+// made the point (the planar path rounds its points the same way).
+Vec3 to_vec_rounded(const EK::Point_3& p) {
+  CGAL::exact(p);
+  return to_vec(p);
+}
 
 void to_emesh(const TriangleMesh& m, EMesh& out) {
   std::vector<EMesh::Vertex_index> v;
@@ -47,33 +54,15 @@ void to_emesh(const TriangleMesh& m, EMesh& out) {
   for (const auto& t : m.triangles) out.add_face(v[t[0]], v[t[1]], v[t[2]]);
 }
 
-// The convex prism over the base polygon (CCW about e_z) between z0 and z1.
+// The convex prism over the base polygon (CCW about e_z) between z0 and z1 (make_zone_prism_corners,
+// shared with the planar path).
 void make_prism(const NefZone& zone, EMesh& out) {
-  std::vector<Vec2> base;
-  const double R = zone.r1;
-  if (zone.alpha >= 2 * M_PI - 1e-12) {
-    const double s = R * 1.01;
-    base = {{-s, -s}, {s, -s}, {s, s}, {-s, s}};
-  } else if (zone.alpha >= M_PI - 1e-12) {
-    const double s = R * 1.01, c = std::cos(zone.theta0), d = std::sin(zone.theta0);
-    // Half plane θ ∈ [θ0, θ0 + π]: the rectangle [-s, s] × [0, s] turned by θ0.
-    const Vec2 pts[4] = {{s, 0}, {s, s}, {-s, s}, {-s, 0}};
-    for (const Vec2& p : pts) base.push_back({c * p.x - d * p.y, d * p.x + c * p.y});
-  } else {
-    const double t0 = zone.theta0, t1 = zone.theta0 + zone.alpha;
-    const double ro = R / std::cos(zone.alpha / 2);
-    const double ri = zone.r0 > 0 ? zone.r0 : 0;
-    if (ri > 0) base.push_back({ri * std::cos(t0), ri * std::sin(t0)});
-    else base.push_back({0, 0});
-    base.push_back({ro * std::cos(t0), ro * std::sin(t0)});
-    base.push_back({ro * std::cos(t1), ro * std::sin(t1)});
-    if (ri > 0) base.push_back({ri * std::cos(t1), ri * std::sin(t1)});
-  }
-  auto at = [&](const Vec2& p, double z) { return zone.origin + zone.e_x * p.x + zone.e_y * p.y + zone.e_z * z; };
-  const std::size_t n = base.size();
+  std::vector<Vec3> lo_pts, hi_pts;
+  make_zone_prism_corners(zone, lo_pts, hi_pts);
+  const std::size_t n = lo_pts.size();
   std::vector<EMesh::Vertex_index> lo, hi;
-  for (const Vec2& p : base) lo.push_back(out.add_vertex(to_epoint(at(p, zone.z0))));
-  for (const Vec2& p : base) hi.push_back(out.add_vertex(to_epoint(at(p, zone.z1))));
+  for (const Vec3& p : lo_pts) lo.push_back(out.add_vertex(to_epoint(p)));
+  for (const Vec3& p : hi_pts) hi.push_back(out.add_vertex(to_epoint(p)));
   for (std::size_t i = 1; i + 1 < n; ++i) {
     out.add_face(lo[0], lo[i + 1], lo[i]);
     out.add_face(hi[0], hi[i], hi[i + 1]);
@@ -300,19 +289,25 @@ bool clip_zone_locally(const TriangleMesh& m, const EMesh& prism, EMesh& out, st
   return true;
 }
 
-// m ∩ prism: locally when allowed and its checks pass (a closed solid), else PMP::clip of the
-// whole mesh (m's surface inside the prism; counted in fallbacks, the first reason kept). Nef's
-// 2D part of A ∩ B, the contact, is the same from both (tests/interfaces/test_zone_clip.cpp).
+// m ∩ prism. With `local` (the default): the local clip, a closed solid; when it fails a check the
+// zone gets no Nef (false, the reason in `problem`, the side counted in stats.clip_fallbacks): the
+// caller keeps the predicate result. Never the whole-mesh clip's open surface, which is what
+// `local` false asks for (the reference of tests/interfaces/test_zone_clip.cpp; Nef's 2D part of
+// A ∩ B, the contact, came out the same from it on every case there).
 bool clip_to_zone(const TriangleMesh& m, int closed, const EMesh& prism, bool local, EMesh& out,
                   std::string& problem, NefContact& stats) {
-  if (local && (closed > 0 || (closed < 0 && has_closed_edges(m)))) {
-    std::string why;
-    if (clip_zone_locally(m, prism, out, why)) return true;
-    out.clear();
-    ++stats.clip_fallbacks;
-    if (stats.fallback_reason.empty()) stats.fallback_reason = why;
+  if (!local) return clip_whole(m, prism, out, problem);
+  if (closed == 0 || (closed < 0 && !has_closed_edges(m))) {
+    problem = "a side is not a closed manifold surface";
+    return false;
   }
-  return clip_whole(m, prism, out, problem);
+  std::string why;
+  if (clip_zone_locally(m, prism, out, why)) return true;
+  out.clear();
+  ++stats.clip_fallbacks;
+  if (stats.fallback_reason.empty()) stats.fallback_reason = why;
+  problem = "the local zone clip failed: " + why;
+  return false;
 }
 
 struct UnionFind {
@@ -505,65 +500,22 @@ NefContact compute_nef_contact(const NefZone& zone) {
     vertex_id.reserve(vertices.size());
     for (VH v : vertices) {
       vertex_id.emplace(&*v, static_cast<int>(vertex_pos.size()));
-      vertex_pos.push_back(to_vec(v->point()));
+      vertex_pos.push_back(to_vec_rounded(v->point()));
     }
-    // Per facet: its cycles as ids, each started at its smallest id (orientation kept), and the
-    // facets sorted by their cycles, so areas are summed in one order.
+    // Per facet: its cycles as ids; summarised (areas in one order, patches, boundary chains) as the
+    // planar path does.
     std::vector<std::vector<std::vector<int>>> id_cycles(facets.size());
-    for (std::size_t k = 0; k < facets.size(); ++k) {
+    for (std::size_t k = 0; k < facets.size(); ++k)
       for (const auto& cycle : cycles[k]) {
         std::vector<int> ids;
         for (VH v : cycle) ids.push_back(vertex_id.at(&*v));
-        std::rotate(ids.begin(), std::min_element(ids.begin(), ids.end()), ids.end());
         id_cycles[k].push_back(std::move(ids));
       }
-      std::sort(id_cycles[k].begin(), id_cycles[k].end());
-    }
-    std::vector<std::size_t> order(facets.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return id_cycles[x] < id_cycles[y]; });
-    // Edges of the 2D part (as sorted id pairs): how many facets use each, and which.
-    std::map<std::pair<int, int>, std::vector<int>> edge_facets;
-    std::vector<std::array<double, 6>> facet_boxes(facets.size());
+    std::vector<std::array<double, 6>> facet_boxes;
+    const std::vector<std::size_t> order = summarise_contact_facets(id_cycles, vertex_pos, out, facet_boxes);
     std::vector<HF> sorted_facets;
-    for (std::size_t rank = 0; rank < order.size(); ++rank) {
-      const std::size_t k = order[rank];
-      sorted_facets.push_back(facets[k]);
-      Vec3 area_vec{0, 0, 0};
-      std::array<double, 6> box{1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
-      for (const auto& ids : id_cycles[k]) {
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-          const int u = ids[i], v = ids[(i + 1) % ids.size()];
-          edge_facets[std::minmax(u, v)].push_back(static_cast<int>(rank));
-          const Vec3& p = vertex_pos[u];
-          area_vec += cross(p, vertex_pos[v]);
-          for (int c = 0; c < 3; ++c) {
-            box[c] = std::min(box[c], p[c]);
-            box[c + 3] = std::max(box[c + 3], p[c]);
-          }
-        }
-      }
-      out.area += 0.5 * norm(area_vec);
-      facet_boxes[rank] = box;
-    }
+    for (const std::size_t k : order) sorted_facets.push_back(facets[k]);
     facets = std::move(sorted_facets);
-    UnionFind patches(static_cast<int>(facets.size()));
-    std::vector<std::pair<int, int>> boundary;  // edges used by one facet, in id order
-    for (const auto& [e, fs] : edge_facets) {
-      for (std::size_t i = 1; i < fs.size(); ++i) patches.unite(fs[0], fs[i]);
-      if (fs.size() == 1) boundary.push_back(e);
-    }
-    std::vector<int> roots;
-    for (std::size_t k = 0; k < facets.size(); ++k) roots.push_back(patches.find(static_cast<int>(k)));
-    std::sort(roots.begin(), roots.end());
-    out.patches = static_cast<int>(std::unique(roots.begin(), roots.end()) - roots.begin());
-    for (const SegmentChain& c : chain_segments(boundary)) {
-      std::vector<Vec3> line;
-      for (int v : c.vertices) line.push_back(vertex_pos[v]);
-      out.polylines.push_back(std::move(line));
-      out.closed.push_back(c.closed);
-    }
-    out.loops = static_cast<int>(out.polylines.size());
     // Map the facets back to the input triangles (Nef merged coplanar ones): candidate and
     // facet boxes through box_intersection_d, then exact coplanarity; hits in candidate order.
     using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
@@ -664,13 +616,6 @@ ZoneClipComparison compare_zone_clips(const NefZone& zone) {
     out.faces_local[k] = static_cast<std::int64_t>(local.number_of_faces());
     out.volume_local[k] = CGAL::to_double(PMP::volume(local));
     out.area_local[k] = CGAL::to_double(PMP::area(local));
-    out.same_volume[k] = PMP::volume(local) == PMP::volume(whole);
-    if (local.number_of_faces() == 0 || whole.number_of_faces() == 0) {
-      out.same_solid[k] = local.number_of_faces() == whole.number_of_faces();
-      continue;
-    }
-    const Nef nl(local), nw(whole);
-    out.same_solid[k] = nl == nw;
   }
   return out;
 }

@@ -12,7 +12,9 @@
 ///  - the Nef path (exact contacts): both components clipped to the zone of ONE master sector
 ///    θ ∈ [θ0, θ0 + 2π/n] (θ0 in an angular gap between contact patches when there is one),
 ///    converted to Nef_polyhedron_3 on the exact kernel; the 2D part of A ∩ B (facets with no
-///    volume on either side) is the contact, replicated n times.
+///    volume on either side) is the contact, replicated n times. By default the same 2D part is
+///    computed without Nef, from the exactly coplanar patches of both sides in the zone
+///    (InterfaceOptions::planar_contact); Nef stays the reference.
 /// Imprints are the boundaries of the contact in the master sector, kept as 3D polylines on
 /// both sides (and as (r, z) chains); triangles are split only for write_imprinted_vtp.
 /// Contact patches narrower than the contact tolerance (area below tolerance × extent: two
@@ -68,9 +70,18 @@ struct InterfaceOptions {
   bool merge_coplanar_facets = true;
   /// Clip each side to the Nef zone from its triangles that meet the zone's prism (corefined with
   /// the prism, the prism's faces inside the solid added; checked closed and outward oriented)
-  /// instead of PMP::clip of the whole mesh; the same solid. A side whose local clip fails a check
-  /// is clipped whole (Interface3D::nef_clip_fallbacks). false: always whole (the reference).
+  /// instead of PMP::clip of the whole mesh. A side whose local clip fails a check gives the zone no
+  /// Nef (the predicate result is kept; Interface3D::nef_clip_fallbacks). false: always whole, which
+  /// gives Nef the mesh's open surface inside the prism (the reference of the clip tests).
   bool clip_zone_submesh = true;
+  /// Compute the exact master-sector contact (the 2D part of A ∩ B in the zone's prism, what the Nef
+  /// path gives) from the exactly coplanar patches of both sides instead of Nef_polyhedron_3: per
+  /// pair of patches on one plane with opposite normals, their intersection with the prism's section
+  /// (CGAL Polygon_set_2, exact), collinear vertices dropped as Nef's simplification does. Same
+  /// areas, patches, loops and imprints (tests compare both on the bundled examples and the lugs);
+  /// a zone it cannot take (a patch boundary that is no polygon with holes) goes to Nef
+  /// (Interface3D::nef_polyhedra). false: Nef always (the reference, the tests' cross-check).
+  bool planar_contact = true;
 };
 
 /// A polyline of an imprint (interface boundary) in the master sector, model units.
@@ -114,9 +125,13 @@ struct Interface3D {
   std::vector<ImprintCurve> imprints;   ///< the boundary in the master sector (both sides share it)
   double nef_seconds = 0, predicate_seconds = 0;
   std::int64_t nef_facets = 0;          ///< facets of the two clipped solids given to Nef
-  /// Sides (0-2) whose Nef zone was clipped from the whole mesh because the local clip
-  /// (InterfaceOptions::clip_zone_submesh) failed a check.
+  /// Sides (0-2) whose local zone clip (InterfaceOptions::clip_zone_submesh) failed a check: the
+  /// zone then got no Nef and keeps the predicate result (method "predicates").
   std::int32_t nef_clip_fallbacks = 0;
+  /// The exact contact (method "nef") was computed by Nef_polyhedron_3; false: by the planar patch
+  /// intersection (InterfaceOptions::planar_contact), which gives the same contact without Nef
+  /// (nef_facets is then 0: nothing was given to Nef).
+  bool nef_polyhedra = false;
   /// n when the predicate path ran on one angular window of 2π/n (zone symmetry), 0 when on the
   /// whole turn.
   std::int32_t window_order = 0;
