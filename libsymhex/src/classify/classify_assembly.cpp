@@ -35,15 +35,7 @@ namespace {
 Tolerance make_input_tolerance(const Assembly& assembly, const Axis& axis, const ClassifyOptions& options) {
   const BBox box = assembly.bbox();
   std::vector<double> quanta;
-  double r_max = 0, z_min = 1e300, z_max = -1e300;
   for (const Component& c : assembly.components) {
-    for (const Vec3& v : c.mesh.vertices) {
-      const Vec3 q = v - axis.point;
-      const double z = dot(q, axis.direction);
-      const Vec3 rad = q - axis.direction * z;
-      r_max = std::max(r_max, dot(rad, rad));
-      z_min = std::min(z_min, z), z_max = std::max(z_max, z);
-    }
     const std::size_t step = std::max<std::size_t>(1, c.mesh.vertices.size() / 200);
     for (std::size_t i = 0; i < c.mesh.vertices.size(); i += step) {
       for (int k = 0; k < 3; ++k) {
@@ -59,8 +51,7 @@ Tolerance make_input_tolerance(const Assembly& assembly, const Axis& axis, const
       }
     }
   }
-  r_max = std::sqrt(r_max);
-  const double diag = z_max >= z_min ? std::sqrt(8 * r_max * r_max + (z_max - z_min) * (z_max - z_min)) : 0.0;
+  const double diag = measure_axis_diagonal(assembly, axis);
   // The median: round values (z = 10) are exact at any precision and must not decide.
   double quantum = 0;
   if (!quanta.empty()) {

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "decompose/decompose_detail.h"
+#include "detail/distance_to_origin.h"
 #include "decompose/plan_transition_bands.h"
 #include "decompose/test_mirror_symmetry.h"
 #include "symhex/core/error.h"
@@ -151,19 +152,7 @@ double distance_to_axis(const TriangleMesh& mesh, const std::array<std::uint32_t
     const Cylindrical c = frame.to_cylindrical(mesh.vertices[tri[k]]);
     p[k] = {c.r * std::cos(c.theta), c.r * std::sin(c.theta)};
   }
-  const double a = cross(p[1] - p[0], p[2] - p[0]);
-  if (a != 0) {  // the axis pierces the projected triangle
-    const double w0 = cross(p[1], p[2]), w1 = cross(p[2], p[0]), w2 = cross(p[0], p[1]);
-    if ((w0 >= 0 && w1 >= 0 && w2 >= 0 && a > 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0 && a < 0)) return 0;
-  }
-  double d = 1e300;
-  for (int k = 0; k < 3; ++k) {
-    const Vec2 u = p[k], v = p[(k + 1) % 3], e = v - u;
-    const double l2 = dot(e, e);
-    const double t = l2 > 0 ? std::clamp(-dot(u, e) / l2, 0.0, 1.0) : 0.0;
-    d = std::min(d, norm(u + e * t));
-  }
-  return d;
+  return detail::distance_to_origin(p);
 }
 
 /// Area-weighted min(|n·v|, |n × v|) of the triangles `tris` not normal to a cylindrical basis
@@ -291,7 +280,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
                    const std::map<std::int32_t, std::vector<double>>* cut_lines = nullptr) {
   if (cls.components.size() != assembly.components.size())
     throw InternalError("decompose_assembly: one classified component per assembly component expected");
-  const Tolerance tol(assembly.bbox(), options.tolerance);
+  const Tolerance tol = make_axis_tolerance(assembly, cls.axis, options.tolerance);
   const CylindricalFrame frame(cls.axis);
   const double L = tol.diagonal();
   const double eps = std::max(tol.floor_abs() * 10, 1e-9 * L);
@@ -299,7 +288,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
   emr.axis = cls.axis;
   emr.intent = options.intent;
   emr.variant = options.variant;
-  const double H = options.size_abs > 0 ? options.size_abs : assembly.bbox().diagonal() / 40.0;
+  const double H = options.size_abs > 0 ? options.size_abs : L / 40.0;
   emr.size_abs = H;
   if (progress) progress("decompose", 0.0);
   const std::size_t nc = assembly.components.size();
@@ -1514,7 +1503,7 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
 Emr decompose_assembly(const Assembly& assembly, const ClassifyResult& cls, const MeridianArrangement& arr,
                        const DecomposeOptions& options, const ProgressFn& progress) {
   Emr emr = decompose_pass(assembly, cls, arr, options, progress, {});
-  const Tolerance tol(assembly.bbox(), options.tolerance);
+  const Tolerance tol = make_axis_tolerance(assembly, cls.axis, options.tolerance);
   // Sector cuts that cross from material into void inside a column (teeth cut in a gap):
   // decomposed again with those crossings as sub-strip lines (same features, orders and cuts).
   std::map<std::int32_t, std::vector<double>> cut_lines;

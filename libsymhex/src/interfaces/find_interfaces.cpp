@@ -13,6 +13,7 @@
 #include <set>
 #include <string>
 
+#include "detail/distance_to_origin.h"
 #include "interfaces/interfaces_detail.h"
 #include "symhex/core/angles.h"
 #include "symhex/core/axis.h"
@@ -56,20 +57,6 @@ void angular_interval(const std::vector<Vec2>& xy, double& lo, double& span) {
   span = mx - mn;
 }
 
-double distance_to_origin(const Vec2 (&p)[3]) {
-  const double s0 = cross(p[1] - p[0], Vec2{0, 0} - p[0]), s1 = cross(p[2] - p[1], Vec2{0, 0} - p[1]),
-               s2 = cross(p[0] - p[2], Vec2{0, 0} - p[2]);
-  if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return 0;
-  double best = 1e300;
-  for (int i = 0; i < 3; ++i) {
-    const Vec2 a = p[i], b = p[(i + 1) % 3], d = b - a;
-    const double l2 = dot(d, d);
-    const double t = l2 > 0 ? std::clamp(-dot(a, d) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, norm(a + d * t));
-  }
-  return best;
-}
-
 TriangleExtents compute_extents(const TriangleMesh& m, const CylindricalFrame& frame) {
   TriangleExtents e;
   const std::size_t n = m.triangles.size();
@@ -84,7 +71,7 @@ TriangleExtents compute_extents(const TriangleMesh& m, const CylindricalFrame& f
       zs[k] = dot(d, frame.e_z());
       rmax = std::max(rmax, norm(xy[k]));
     }
-    e.r_min[t] = distance_to_origin(xy);
+    e.r_min[t] = detail::distance_to_origin(xy);
     e.r_max[t] = rmax;
     e.z_min[t] = std::min({zs[0], zs[1], zs[2]});
     e.z_max[t] = std::max({zs[0], zs[1], zs[2]});
@@ -250,7 +237,7 @@ std::vector<int> find_face_images(int f, const std::vector<FaceSignature>& sig, 
 InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& classification,
                                 const MeridianArrangement& arrangement, const InterfaceOptions& options) {
   InterfaceResult result;
-  const Tolerance tolerance = make_tolerance(assembly.bbox(), options.tolerance);
+  const Tolerance tolerance = make_axis_tolerance(assembly, classification.axis, options.tolerance);
   const double tol = tolerance.contact_abs();
   result.contact_tolerance_abs = tol;
   const CylindricalFrame frame(classification.axis);
@@ -940,7 +927,7 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
 void complete_contact_pieces(const Assembly& assembly, const ClassifyResult& classification, InterfaceResult& result) {
   if (result.partial_zones.empty()) return;
   const InterfaceOptions& options = result.options;
-  const Tolerance tolerance = make_tolerance(assembly.bbox(), options.tolerance);
+  const Tolerance tolerance = make_axis_tolerance(assembly, classification.axis, options.tolerance);
   const double tol = result.contact_tolerance_abs;
   const CylindricalFrame frame(classification.axis);
   const std::size_t nc = assembly.components.size();

@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_set_2.h>
 
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -195,6 +196,48 @@ void snap_polylines(std::vector<Polyline>& lines, double tol) {
   }
 }
 
+// Vertices, edges and regions in an order that depends on where they are, not on the
+// arrangement's construction (CGAL's sweep orders its events by exact coordinates, so rounding
+// noise of 1e-14 in r, z, as a turned or tilted copy of the same input has, swaps vertices of
+// equal z and with them region and cell numbers, and every later choice that breaks ties by
+// index: interval assignment, the mesh). Vertices by (z, r) on a grid of `q` (far below the
+// snapping tolerance, far above rounding noise), then exactly; edges by their vertex pair;
+// each loop rotated to start at its smallest vertex (orientation kept), holes by that vertex,
+// regions by their outer loop.
+void order_canonically(MeridianArrangement& out, double q) {
+  const std::size_t nv = out.vertices.size();
+  std::vector<std::int32_t> order(nv);
+  for (std::size_t i = 0; i < nv; ++i) order[i] = static_cast<std::int32_t>(i);
+  auto key = [&](std::int32_t i) {
+    const Vec2 v = out.vertices[i];
+    return std::make_tuple(std::llround(v.y / q), std::llround(v.x / q), v.y, v.x, i);
+  };
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) { return key(a) < key(b); });
+  std::vector<std::int32_t> new_id(nv);
+  std::vector<Vec2> vertices(nv);
+  for (std::size_t k = 0; k < nv; ++k) {
+    new_id[order[k]] = static_cast<std::int32_t>(k);
+    vertices[k] = out.vertices[order[k]];
+  }
+  out.vertices = std::move(vertices);
+  for (auto& e : out.edges)
+    for (auto& v : e.vertices) v = new_id[v];
+  std::stable_sort(out.edges.begin(), out.edges.end(), [](const MeridianEdge& a, const MeridianEdge& b) {
+    return std::minmax(a.vertices[0], a.vertices[1]) < std::minmax(b.vertices[0], b.vertices[1]);
+  });
+  for (auto& r : out.regions) {
+    for (auto& loop : r.loops) {
+      for (auto& v : loop) v = new_id[v];
+      if (!loop.empty()) std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+    }
+    if (r.loops.size() > 2)
+      std::sort(r.loops.begin() + 1, r.loops.end(), [](const auto& a, const auto& b) { return a < b; });
+  }
+  std::stable_sort(out.regions.begin(), out.regions.end(), [](const MeridianRegion& a, const MeridianRegion& b) {
+    return a.loops < b.loops;
+  });
+}
+
 }  // namespace
 
 MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const Axis& axis,
@@ -202,7 +245,7 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
                                                const MeridianOptions& options) {
   if (inputs.size() != assembly.components.size())
     throw InternalError("build_meridian_arrangement: one input per component expected");
-  const Tolerance tol(assembly.bbox(), options.tolerance);
+  const Tolerance tol = make_axis_tolerance(assembly, axis, options.tolerance);
   const CylindricalFrame frame(axis);
   MeridianArrangement out;
   out.tolerance_abs = tol.contact_abs();
@@ -385,6 +428,7 @@ MeridianArrangement build_meridian_arrangement(const Assembly& assembly, const A
     region.area = a;
     out.regions.push_back(std::move(region));
   }
+  order_canonically(out, 1e-3 * std::max(out.tolerance_abs, tol.floor_abs()));
   return out;
 }
 

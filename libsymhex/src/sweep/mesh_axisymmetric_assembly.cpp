@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "symhex/core/error.h"
+#include "symhex/core/tolerance.h"
 #include "symhex/quadmesh/mesh_disc_ogrid.h"
 #include "symhex/quadmesh/measure_quad_quality.h"
 #include "symhex/quadmesh/mesh_quad_regions.h"
@@ -46,7 +47,7 @@ AxisymmetricMeshResult mesh_axisymmetric_assembly(const Assembly& assembly, cons
                           "': not meshed: " + (p.problem.empty() ? "its profile is incomplete" : p.problem) +
                           " (cyclic and non-axisymmetric cells are not meshed yet)");
   AxisymmetricMeshResult res;
-  const double H = options.size_abs > 0 ? options.size_abs : assembly.bbox().diagonal() / 40.0;
+  const double H = options.size_abs > 0 ? options.size_abs : measure_axis_diagonal(assembly, axis) / 40.0;
   res.size_abs = H;
   if (progress) progress("quadmesh", 0.0);
 

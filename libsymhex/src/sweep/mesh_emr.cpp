@@ -220,10 +220,10 @@ static EmrMeshResult mesh_emr_once(const Assembly& assembly, const Emr& emr, con
     clock = now;
   };
   const CellGraph& g = emr.graph;
+  const Tolerance tolerance = make_axis_tolerance(assembly, emr.axis);
   const double H = options.size_abs > 0 ? options.size_abs
                    : emr.size_abs > 0   ? emr.size_abs
-                                        : assembly.bbox().diagonal() / 40.0;
-  const Tolerance tolerance = make_tolerance(assembly.bbox());
+                                        : tolerance.diagonal() / 40.0;
   const bool all_solid = emr.variant == EmrVariant::kAllSolid;
   if (progress) progress("quadmesh", 0.0);
 

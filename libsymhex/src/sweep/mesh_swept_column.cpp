@@ -525,7 +525,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   auto theta_unwrapped = [&](long long j) { return input.phase_rad + 2 * M_PI * static_cast<double>(j) / M; };
   const double theta_b = theta_unwrapped(j0), theta_e = theta_unwrapped(j0 + K);
 
-  const Tolerance tol(assembly.bbox());
+  const Tolerance tol = make_axis_tolerance(assembly, axis);
   const CylindricalFrame frame(axis);
   const Vec3 ex = frame.e_x(), ey = frame.e_y();
   auto revolve = [&](const Vec2& rz, double theta) {

@@ -21,6 +21,8 @@ class Tolerance {
  public:
   Tolerance() = default;
   Tolerance(const BBox& assembly_box, const ToleranceOptions& options = {});
+  /// From L itself (model units) and the largest |coordinate| of the input (its float32 noise).
+  Tolerance(double diagonal_abs, double max_abs_coordinate, const ToleranceOptions& options = {});
 
   const ToleranceOptions& options() const { return options_; }
   double diagonal() const { return diagonal_; }           ///< L, model units
@@ -42,6 +44,22 @@ class Tolerance {
 /// (the dihedral angle of two facets, or the angular span of a facet on a circle):
 /// s = c/2 · tan(φ/4), exact for a circular arc.
 double chord_sagitta(double chord_abs, double normal_angle_rad);
+
+struct Assembly;
+struct Axis;
+
+/// L of an assembly about its axis: the diagonal of the box circumscribing the assembly's
+/// enclosing cylinder, sqrt(8 r_max² + (z_max − z_min)²), r and z about `axis`. It is the
+/// bounding-box diagonal of an axisymmetric assembly whose axis is a coordinate axis, and unlike
+/// the world bounding box it does not change when the input is turned or moved (a tilted axis):
+/// every stage after axis detection scales its tolerances and its default size (L / 40) by it,
+/// so the same part gives the same mesh however it is placed. 0 for an assembly with no vertex.
+double measure_axis_diagonal(const Assembly& assembly, const Axis& axis);
+
+/// The tolerance of an assembly about its axis: L from measure_axis_diagonal, the float32 floor
+/// from the largest world |coordinate| (a property of where the coordinates are). Falls back to
+/// the bounding box when L is 0.
+Tolerance make_axis_tolerance(const Assembly& assembly, const Axis& axis, const ToleranceOptions& options = {});
 
 /// Makes the assembly tolerance (same as the constructor; reads better at call sites).
 inline Tolerance make_tolerance(const BBox& assembly_box, const ToleranceOptions& options = {}) {
