@@ -186,10 +186,11 @@ TEST_CASE("toothed disc: meshes complete, conformal and clean, the teeth include
   CHECK(a.mesh.nodes == b.mesh.nodes);
 }
 
-// Known failure: the coarse intent's transition band beside the teeth column (r 15.1-19.1) is
-// L-shaped (the hub's step at r = 18, z 6-12 cuts into it): "transition band 0: side 1 is not
-// one curve; its row count is not fixed", min SJ 0.019 (the same before the teeth meshed).
-TEST_CASE("toothed disc: the coarse intent's mesh is clean", "[decompose][gear][mesh][!mayfail]") {
+// The coarse intent's transition band beside the teeth column (r 15.1-19.1) was L-shaped (the
+// hub's step at r = 18, z 6-12 cut into it): "transition band 0: side 1 is not one curve; its
+// row count is not fixed", min SJ 0.019. A band now stops where the material's extent steps
+// (plan_transition_bands); here that leaves no room, so the group stays fine.
+TEST_CASE("toothed disc: the coarse intent's mesh is clean", "[decompose][gear][mesh]") {
   const models::Fixture f = models::make_toothed_disc(12, 48);
   const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(f.mesh, "toothed_disc"), {}, true, true);
   check_complete_mesh("toothed disc coarse", r, r.coarse);
@@ -270,4 +271,57 @@ TEST_CASE("castellated ring: the teeth on its axial face (a free cap) mesh compl
   CHECK(count_kind(r.fine, CellKind::kResidual) == 0);
   check_complete_mesh("castellated ring fine", r, r.fine);
   check_complete_mesh("castellated ring coarse", r, r.coarse);
+}
+
+namespace {
+
+/// A ring r 20-30, z 0-10, with `n` rectangular teeth (half a period wide, over its height) on
+/// its outer face (r 30-34) or, `internal`, on its bore (r 16-20): a 96-division cylindrical grid.
+TriangleMesh make_ring_with_radial_teeth(int n, bool internal, int divisions = 96) {
+  models::CylindricalGrid g(divisions, internal ? std::vector<double>{16, 20, 30} : std::vector<double>{20, 30, 34}, {0, 10});
+  g.set(0, divisions, internal ? 1 : 0, internal ? 2 : 1, 0, 1, true);
+  const int period = divisions / n;
+  for (int k = 0; k < n; ++k) g.set(k * period, period / 2, internal ? 0 : 1, internal ? 1 : 2, 0, 1, true);
+  return models::mesh_cylindrical_grid(g);
+}
+
+}  // namespace
+
+// Rectangular teeth on a cylindrical grid, outside (free tip circle r = 34) and inside (free tip
+// circle r = 16, the column's s = 0 side): the cut in a gap crosses the root circle.
+TEST_CASE("ring with rectangular teeth outside or inside: the teeth mesh complete", "[decompose][gear][mesh]") {
+  for (bool internal : {false, true}) {
+    const TriangleMesh ring = make_ring_with_radial_teeth(8, internal);
+    const char* what = internal ? "internal teeth" : "external teeth";
+    INFO(what);
+    if (const char* out = std::getenv("SYMHEX_TEST_OBJ_DIR"))
+      models::write_obj(std::string(out) + "/" + (internal ? "internal" : "external") + "_teeth_ring.obj",
+                        {Component{"teeth_ring", "", 0, ring}});
+    const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(ring, "teeth_ring"), {}, true, true);
+    for (const auto& c : r.fine.columns) std::printf("%s: column C%d %s\n", what, c.order, c.note.c_str());
+    CHECK(count_kind(r.fine, CellKind::kResidual) == 0);
+    check_complete_mesh(internal ? "internal teeth fine" : "external teeth fine", r, r.fine);
+    check_complete_mesh(internal ? "internal teeth coarse" : "external teeth coarse", r, r.coarse);
+  }
+}
+
+// A splined shaft: a solid shaft (r 0-8, z 0-20, a core near the axis) with 12 rectangular
+// splines r 8-10 over its length; the splines' column is cut in a gap, void from r 8 out.
+// Known failure (meridian stage): the shaft's body is no region. Its end faces' chains fold back
+// at r 7.996 ("profile not closed near (0, 0)") and the faceted cylinder between the splines
+// (r 7.996-8, cyclic) gives no envelope chain, so only the splines' footprint is material: the
+// splines' column meshes (1,656 hexes, min SJ 0.994, 12 pieces) and the body is missing (-78 %).
+TEST_CASE("splined shaft: the splines above the core mesh complete", "[decompose][gear][mesh][!mayfail]") {
+  const int divisions = 96, n = 12, period = divisions / n;
+  models::CylindricalGrid g(divisions, {7, 10}, {0, 20}, M_PI / divisions);  // walls mid-facet of the shaft
+  for (int k = 0; k < n; ++k) g.set(k * period, period / 2, 0, 1, 0, 1, true);
+  const TriangleMesh shaft = models::unite(models::make_cylinder(8, 0, 20, divisions), models::mesh_cylindrical_grid(g));
+  if (const char* out = std::getenv("SYMHEX_TEST_OBJ_DIR"))
+    models::write_obj(std::string(out) + "/splined_shaft.obj", {Component{"splined_shaft", "", 0, shaft}});
+  const test::DecomposeRun r = test::run_decompose(test::make_single_assembly(shaft, "splined_shaft"), {}, true, true);
+  for (const auto& c : r.fine.columns) std::printf("splined shaft: column C%d %s\n", c.order, c.note.c_str());
+  CHECK(count_kind(r.fine, CellKind::kResidual) == 0);
+  CHECK(count_kind(r.fine, CellKind::kCore) >= 1);
+  check_complete_mesh("splined shaft fine", r, r.fine);
+  check_complete_mesh("splined shaft coarse", r, r.coarse);
 }

@@ -339,6 +339,10 @@ std::vector<BandPlan> plan_transition_bands(const Emr& emr, double H, double tol
       double lo = beside.front().v0, hi = beside.back().v1, room = 0;
       std::string stop;
       const double reach = T_full + 2 * H;
+      // The extent of the previous line: a jump of more than H/2 from one line to the next (a
+      // step of the profile, as the toothed disc's hub at r = 18 beside its teeth column) would
+      // make the band L-shaped, not four-sided (a sloped cap changes by at most its slope x H/8).
+      double prev_lo = lo, prev_hi = hi;
       for (double d = delta; d <= reach + 1e-12; d += step) {
         const double u = c0 + dir * std::min(d, reach);
         if (!across_z && u <= std::max(emr.core_radius_abs, 0.0) + 0.5 * H) { stop = "the axis or core is near"; break; }
@@ -352,6 +356,12 @@ std::vector<BandPlan> plan_transition_bands(const Emr& emr, double H, double tol
           stop = "its caps are not free surface (an interface or cut)";
           break;
         }
+        if (std::abs(on.front().v0 - prev_lo) > 0.5 * H || std::abs(on.back().v1 - prev_hi) > 0.5 * H) {
+          stop = "the material's extent steps (a corner of the profile)";
+          break;
+        }
+        prev_lo = on.front().v0;
+        prev_hi = on.back().v1;
         room = d;
         if (room <= T_full + 0.5 * H) {
           lo = std::min(lo, on.front().v0);
