@@ -170,9 +170,10 @@ TEST_CASE("reflected and unreflected EMRs of a bolted flange mesh conformally, d
 }
 
 TEST_CASE("bundled examples: meshes of the reflected and the unreflected EMRs", "[sweep][reflect][slow]") {
-  // Reflection only raises M_g to a multiple of 2n (the column mesher meshes whole sectors):
-  // both meshes are conformal, leave the same cells out and have volumes within 1 %. The figures
-  // (with the wall time of mesh_emr) are printed for the report.
+  // With reflection_may_raise_divisions, M_g is raised to a multiple of 2n and the reflected
+  // columns are meshed as half sectors and their mirror images (or whole, with a warning saying
+  // why): both meshes are conformal, leave the same cells out and have volumes within 1 %. The
+  // figures (with the wall time of mesh_emr) are printed for the report (docs/emr.md "Reflection").
   for (const char* file : {"flange.obj", "hub_casing.obj", "discs_c10_c4.obj", "engine5.obj"}) {
     for (const bool coarse : {false, true}) {
       if (coarse && std::string(file) == "engine5.obj") continue;  // minutes of decomposition: fine only
@@ -199,9 +200,17 @@ TEST_CASE("bundled examples: meshes of the reflected and the unreflected EMRs", 
           refl += " C" + std::to_string(col.order) + (col.reflected ? "(reflected)" : "");
         std::string divs;
         for (auto m : r.group_divisions) divs += " " + std::to_string(m);
+        std::size_t whole = 0;
+        for (const auto& w : r.warnings)
+          if (w.find("meshed as a whole sector") != std::string::npos) {
+            ++whole;
+            WARN(w);
+          }
         WARN(file << (coarse ? " coarse" : " fine") << (k == 0 ? " reflection on:" : " reflection off:") << " columns" << refl
-                  << ", M_g" << divs << ", " << r.mesh.hex_count() << " hexes, " << r.mesh.node_count() << " nodes, volume "
-                  << c.volume << ", min SJ " << c.min_scaled_jacobian << ", " << r.unmeshed_cells.size()
+                  << ", M_g" << divs << ", " << r.mesh.hex_count() << " hexes (direct " << r.direct_hexahedra << "), "
+                  << r.mesh.node_count() << " nodes, volume " << c.volume << ", min SJ " << c.min_scaled_jacobian << ", "
+                  << c.share_scaled_jacobian_ge_0_5 * 100 << " % >= 0.5, " << whole
+                  << " reflected columns meshed whole, " << r.unmeshed_cells.size()
                   << " cells left out, mesh_emr " << secs << " s");
         CHECK(c.duplicate_nodes == 0);
         CHECK(c.overused_faces == 0);

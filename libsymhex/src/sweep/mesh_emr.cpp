@@ -420,6 +420,8 @@ static EmrMeshResult mesh_emr_once(const Assembly& assembly, const Emr& emr, con
           in.pattern = true;
           in.free_sides = detail::find_free_linking_sides(g, col);
           ColumnMeshResult cr = mesh_swept_column(assembly, emr.axis, col, in);
+          if (col.reflected && !cr.reflected)
+            out.warnings.push_back(cw + " is reflected but meshed as a whole sector: " + cr.reflection_note);
           out.direct_hexahedra += cr.direct_hexahedra;
           out.direct_quadrilaterals += cr.direct_quadrilaterals;
           out.pieces.push_back(std::move(cr.mesh));

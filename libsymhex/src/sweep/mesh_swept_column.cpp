@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "sweep/column_inside.h"
+#include "sweep/mesh_reflected_section.h"
+#include "sweep/trace_curve_faces.h"
 #include "symhex/check/scaled_jacobian.h"
 #include "symhex/core/error.h"
 #include "symhex/core/tolerance.h"
@@ -22,6 +24,8 @@ namespace symhex {
 namespace {
 
 constexpr double kTwoPi = 2 * M_PI;
+// The quality bounds a reflected column's half-sector mesh must meet (DESIGN.md §3 check).
+constexpr double kReflectedMinScaledJacobian = 0.3, kReflectedMinShare = 0.95;
 
 // ---------------------------------------------------------------------------------------
 // Layer polylines: the index parameter t ∈ [0, C] (t = i is node i exactly, linear by arc
@@ -419,59 +423,12 @@ bool split_at_lines(const SectionCurve& c, const std::vector<double>& hug_s, dou
   return true;
 }
 
-// The bounded faces of a planar graph of curves (polylines between points; closed loops
-// excluded), traced with the face on the left: counter-clockwise loops of (curve, reversed).
-std::vector<std::vector<CurveRef>> trace_faces(const std::vector<Vec2>& points, const std::vector<Curve>& curves,
-                                               const std::vector<int>& use, const std::string& name) {
-  struct Dart { int curve; bool rev; int from, to; double angle; };
-  std::vector<Dart> darts;
-  auto polyline = [&](int c, bool rev) {
-    std::vector<Vec2> p{points[curves[c].start]};
-    if (curves[c].mode == CurveMode::kNodes) p.insert(p.end(), curves[c].nodes.begin(), curves[c].nodes.end());
-    else p.insert(p.end(), curves[c].shape.begin(), curves[c].shape.end());
-    p.push_back(points[curves[c].end]);
-    if (rev) std::reverse(p.begin(), p.end());
-    return p;
-  };
-  for (int c : use)
-    for (bool rev : {false, true}) {
-      const auto p = polyline(c, rev);
-      const Vec2 d = p[1] - p[0];
-      darts.push_back({c, rev, rev ? curves[c].end : curves[c].start, rev ? curves[c].start : curves[c].end, std::atan2(d.y, d.x)});
-    }
-  std::vector<std::vector<int>> out_at(points.size());
-  for (std::size_t i = 0; i < darts.size(); ++i) out_at[darts[i].from].push_back(static_cast<int>(i));
-  for (auto& v : out_at) std::sort(v.begin(), v.end(), [&](int a, int b) { return darts[a].angle < darts[b].angle; });
-  std::vector<char> done(darts.size(), 0);
-  std::vector<std::vector<CurveRef>> faces;
-  for (std::size_t d0 = 0; d0 < darts.size(); ++d0) {
-    if (done[d0]) continue;
-    std::vector<CurveRef> loop;
-    std::vector<Vec2> poly;
-    int d = static_cast<int>(d0);
-    for (std::size_t guard = 0; !done[d] && guard <= darts.size(); ++guard) {
-      done[d] = 1;
-      loop.push_back({darts[d].curve, darts[d].rev});
-      const auto p = polyline(darts[d].curve, darts[d].rev);
-      poly.insert(poly.end(), p.begin(), p.end() - 1);
-      // Next: at the end point, the outgoing dart just clockwise of the twin.
-      const int twin = d ^ 1;
-      const auto& around = out_at[darts[d].to];
-      const auto it = std::find(around.begin(), around.end(), twin);
-      if (it == around.end()) throw InternalError(name + ": broken cross-section graph");
-      const std::size_t k = static_cast<std::size_t>(it - around.begin());
-      d = around[(k + around.size() - 1) % around.size()];
-    }
-    if (d != static_cast<int>(d0)) throw InternalError(name + ": a cross-section face does not close");
-    if (signed_area(poly) > 0) faces.push_back(std::move(loop));
-  }
-  return faces;
-}
-
 }  // namespace
 
-ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, const Column& column,
-                                   const ColumnMeshInput& input) {
+namespace {
+
+ColumnMeshResult mesh_column(const Assembly& assembly, const Axis& axis, const Column& column, const ColumnMeshInput& input,
+                             bool reflect) {
   const std::string name = column_name(column);
   // ---- validation -------------------------------------------------------------------
   const int n = column.order;
@@ -887,7 +844,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     std::vector<int> use;
     for (const auto& sc : side_curves) use.insert(use.end(), sc.begin(), sc.end());
     use.insert(use.end(), fixed_curves.begin(), fixed_curves.end());
-    const auto faces = trace_faces(qin.points, qin.curves, use, name);
+    const auto faces = detail::trace_curve_faces(qin.points, qin.curves, use, name);
     for (std::size_t f = 0; f < faces.size(); ++f) {
       Region outer;
       outer.loops.push_back(faces[f]);
@@ -933,17 +890,56 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
   // The boundary counts are prescribed; the loops' and the interior's sizes are not. The free
   // mesher occasionally fails on one loop count (a degenerate quad next to a loop): retry with
   // other loop sizes, in a fixed order (deterministic), before giving up.
+  // A reflected column (docs/emr.md "Reflection"): the half [θ0, θm] of the cross-section is
+  // meshed (the mirror line a boundary, loops cut by it halved) and mirrored node for node, so
+  // the section, every layer and the masks are symmetric; list node K/2 is θm. Sections with
+  // traced lines (side by side, walls) are meshed whole.
   QuadMeshResult qm;
+  std::unique_ptr<detail::ReflectedSection> refl_keep;
+  const detail::ReflectedSection* refl = nullptr;  // refl_keep when the half is used
+  std::string reflection_note;
+  const double theta_m = theta_unwrapped(j0 + K / 2);
+  const double Vm = plane.v_of_theta(theta_m);
+  if (reflect) {
+    const double dm = std::remainder(column.mirror_theta_rad - theta_m, kTwoPi);
+    if (traced) reflection_note = "its cross-section has sub-strip lines or walls";
+    else if (K % 2 != 0) reflection_note = "the arcs' " + std::to_string(K) + " intervals are odd";
+    else if (std::abs(dm) > 1e-9) reflection_note = "the mirror plane is not the list node in the sector's middle";
+  }
+  const auto scaled_input = [&](const QuadMeshInput& qin0, double factor) {
+    QuadMeshInput q = qin0;
+    for (std::size_t l = 0; l < loops.size(); ++l) q.curves[loop_curve[l]].size *= factor;
+    for (std::size_t r = 0; r < q.regions.size(); ++r)
+      if (r > 0 || traced) q.regions[r].size *= factor;
+    if (factor < 1) q.size *= factor;
+    return q;
+  };
+  constexpr double kRetryFactors[] = {1.0, 0.8, 1.25, 0.65, 1.5, 0.5, 0.4};
+  std::vector<std::int32_t> comp_order_base;
+  for (const ColumnSegment& seg : column.segments) comp_order_base.push_back(seg.component);
+  for (std::int32_t c : column.components)
+    if (c >= 0 && c < static_cast<std::int32_t>(assembly.components.size())) comp_order_base.push_back(c);
+  std::map<std::int32_t, std::unique_ptr<detail::SolidInside>> inside;
+  auto solid = [&](std::int32_t c) -> const detail::SolidInside& {
+    auto it = inside.find(c);
+    if (it == inside.end())
+      it = inside.emplace(c, std::make_unique<detail::SolidInside>(assembly.components[c].mesh, assembly.components[c].name)).first;
+    return *it->second;
+  };
+  // The whole sector's section is meshed in any case: a reflected column keeps its half only
+  // when the mirrored section has no more material quads than the whole one. Material quads:
+  // each quad weighs the layer bands in which its region is material (one sample per region,
+  // the centroid of its largest quad on the band's middle surface; a region inside a loop is
+  // void or material band by band: through holes, blind holes, counterbores).
+  bool whole_meshed = false;
+  const QuadMeshInput qin_base = qin;
+  std::string whole_error;
   {
-    const QuadMeshInput qin0 = qin;
-    std::string first_error;
+    const QuadMeshInput& qin0 = qin_base;
+    std::string& first_error = whole_error;
     bool meshed = false;
-    for (double factor : {1.0, 0.8, 1.25, 0.65, 1.5, 0.5, 0.4}) {
-      qin = qin0;
-      for (std::size_t l = 0; l < loops.size(); ++l) qin.curves[loop_curve[l]].size *= factor;
-      for (std::size_t r = 0; r < qin.regions.size(); ++r)
-        if (r > 0 || traced) qin.regions[r].size *= factor;
-      if (factor < 1) qin.size *= factor;
+    for (double factor : kRetryFactors) {
+      qin = scaled_input(qin0, factor);
       try {
         qm = mesh_quad_regions(qin);
         meshed = true;
@@ -952,8 +948,117 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         if (first_error.empty()) first_error = e.what();
       }
     }
-    if (!meshed) throw GeometryError(name + ": the cross-section cannot be quad-meshed: " + first_error);
+    if (!meshed && !(reflect && reflection_note.empty()))
+      throw GeometryError(name + ": the cross-section cannot be quad-meshed: " + first_error);
+    whole_meshed = meshed;
   }
+  std::map<std::int32_t, int> label_bands;  // region label -> bands in which it is material
+  auto material_quads = [&](const QuadMesh& m) {
+    std::size_t w = 0;
+    for (std::size_t q = 0; q < m.quads.size(); ++q) {
+      const auto it = label_bands.find(m.region_ids.empty() ? 0 : m.region_ids[q]);
+      w += it == label_bands.end() ? static_cast<std::size_t>(L) : static_cast<std::size_t>(it->second);
+    }
+    return w;
+  };
+  if (reflect && reflection_note.empty() && whole_meshed) {
+    const QuadMesh& wm = qm.mesh;
+    std::map<std::int32_t, std::pair<double, Vec2>> sample;  // label -> (area, centroid)
+    for (std::size_t q = 0; q < wm.quads.size(); ++q) {
+      std::vector<Vec2> p;
+      for (auto v : wm.quads[q]) p.push_back(wm.nodes[v]);
+      const double a = signed_area(p);
+      const std::int32_t lab = wm.region_ids.empty() ? 0 : wm.region_ids[q];
+      auto it = sample.find(lab);
+      if (it == sample.end() || a > it->second.first) sample[lab] = {a, area_centroid(p)};
+    }
+    for (const auto& [lab, s] : sample) {
+      int bands = 0;
+      for (int b = 0; b < L; ++b) {
+        const auto mid = interpolate_layer(input.layers, b + 0.5);
+        const Vec3 c = revolve(point_at(mid, plane.t_of_u(s.second.x)), plane.theta_of_v(s.second.y));
+        bool in = solid(column.segments[input.layer_segment[b]].component).contains(c);
+        for (std::size_t i = 0; !in && i < comp_order_base.size(); ++i) in = solid(comp_order_base[i]).contains(c);
+        bands += in;
+      }
+      label_bands[lab] = bands;
+    }
+  }
+  if (reflect && reflection_note.empty()) {
+    const QuadMeshInput& qin0 = qin_base;
+    const std::size_t whole_weight = whole_meshed ? material_quads(qm.mesh) : 0;
+    detail::ReflectedSectionInput ri;
+    ri.loop_first = 4;
+    for (const FeatureLoop& l : loops) ri.parent.push_back(l.parent);
+    ri.arc_intervals = K;
+    ri.mirror_v = Vm;
+    ri.margin = std::max(margin, 1e-9 * (UC - U0));
+    ri.match_tol = dup_tol;
+    ri.name = name;
+    // The half's free mesh depends on its interior size more than the whole's: it is meshed
+    // with every target size × 1, 1.25, 1.5 and 0.8, and the fewest material quads within
+    // the quality bounds (then the better quality) kept; else the first of × 0.65, 0.5, 0.4
+    // that meshes.
+    std::string first_error;
+    struct Candidate {
+      std::unique_ptr<detail::ReflectedSection> section;
+      std::size_t weight = 0;
+    };
+    auto better = [](const Candidate& ca, const Candidate& cb) {
+      const detail::ReflectedSection &a = *ca.section, &b = *cb.section;
+      const std::size_t wa = ca.weight, wb = cb.weight;
+      const QuadQuality &qa = a.qm.quality, &qb = b.qm.quality;
+      const bool ia = qa.min_scaled_jacobian >= 0.3 && qa.share_ge_0_5 >= 0.95;
+      const bool ib = qb.min_scaled_jacobian >= 0.3 && qb.share_ge_0_5 >= 0.95;
+      if (ia != ib) return ia;
+      if (ia && wa != wb) return wa < wb;
+      return qa.min_scaled_jacobian > qb.min_scaled_jacobian;
+    };
+    Candidate best;
+    int tried = 0;
+    for (double factor : {1.0, 1.25, 1.5, 0.8, 0.65, 0.5, 0.4}) {
+      if (refl && tried >= 4) break;
+      ++tried;
+      ri.whole = &qin0;
+      ri.size_factor = factor;
+      try {
+        Candidate cand;
+        cand.section = std::make_unique<detail::ReflectedSection>(detail::mesh_reflected_section(ri));
+        cand.weight = material_quads(cand.section->qm.mesh);
+        if (!refl || better(cand, best)) {
+          best.weight = cand.weight;
+          best.section = std::move(cand.section);
+          refl = best.section.get();
+        }
+      } catch (const Error& e) {
+        if (first_error.empty()) first_error = e.what();
+      }
+    }
+    if (!refl) reflection_note = first_error;
+    if (refl && whole_meshed && best.weight > whole_weight) {
+      reflection_note = "the mirrored half cross-section has " + std::to_string(best.weight) +
+                        " material quad-bands, the whole sector's " + std::to_string(whole_weight);
+      refl = nullptr;
+    }
+    if (refl) {
+      refl_keep = std::move(best.section);
+      qm = refl->qm;
+      qin = qin_base;
+    } else if (!whole_meshed) {
+      throw GeometryError(name + ": the cross-section cannot be quad-meshed: " + whole_error);
+    }
+  }
+  // Mirror partner of every node (itself on the mirror line or without reflection) and
+  // whether it is an image (the half's nodes are the generated ones).
+  std::vector<std::uint32_t> mirror_of;
+  std::vector<char> is_image, on_mirror;
+  if (refl) {
+    mirror_of = refl->image;
+    on_mirror = refl->on_mirror;
+    is_image.assign(mirror_of.size(), 0);
+    for (std::size_t j = refl->half_nodes; j < mirror_of.size(); ++j) is_image[j] = 1;
+  }
+  auto mirror_uv = [&](const Vec2& p) { return Vec2{p.x, 2 * Vm - p.y}; };
   const QuadMesh& tm = qm.mesh;
   const std::size_t N = tm.nodes.size();
   // The four sides' nodes in order (pieces concatenated).
@@ -1018,6 +1123,11 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     }
     base[ids.back()] = base[ids.front()];
   }
+  if (refl)  // the image nodes are the half's mirrored (the sliced loop is symmetric only to tolerance)
+    for (std::size_t j = 0; j < N; ++j) {
+      if (on_mirror[j]) base[j].y = Vm;
+      else if (is_image[j]) base[j] = mirror_uv(base[mirror_of[j]]);
+    }
   for (std::size_t q = 0; q < tm.quads.size(); ++q)
     if (!quad_valid(base, tm.quads[q]))
       throw GeometryError(name + ": putting the feature loops' nodes on the input surface inverts cross-section quad " +
@@ -1084,10 +1194,19 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     for (auto v : qm.curve_nodes[cv])
       for (int i : input.substrip_nodes)
         if (std::abs(base[v].x - plane.U[i]) <= 1e-9 * (UC - U0)) int_t[v] = i;
+  if (refl)  // nodes on the mirror line are pinned to θm (list node K/2) on every layer
+    for (std::size_t j = 0; j < N; ++j)
+      if (on_mirror[j] && list_idx[j] < 0) list_idx[j] = K / 2;
   for (std::size_t j = 0; j < N; ++j) {
     if (int_t[j] >= 0) t_tm[j] = int_t[j];
     if (list_idx[j] >= 0) th_tm[j] = theta_unwrapped(j0 + list_idx[j]);
   }
+  if (refl)
+    for (std::size_t j = 0; j < N; ++j)
+      if (is_image[j] && list_idx[j] < 0) {
+        t_tm[j] = t_tm[mirror_of[j]];
+        th_tm[j] = 2 * theta_m - th_tm[mirror_of[j]];
+      }
 
   // ---- per layer: feature loops moved onto the layer's own section, interior blended -----
   // Layer k's positions in the plane (only layers where some loop moves get their own).
@@ -1386,7 +1505,8 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         if (!layer_moved[k]) continue;
         std::vector<char> fixed(N, 0), pick(N, 0);
         for (std::size_t j = 0; j < N; ++j)
-          fixed[j] = on_boundary[j] || (node_loop[j] >= 0 && layer_matched[k][node_loop[j]]);
+          fixed[j] = on_boundary[j] || (node_loop[j] >= 0 && layer_matched[k][node_loop[j]]) ||
+                     (refl && is_image[j]);  // images follow the half (mirrored below)
         for (int b : {k - 1, k}) {
           if (b < 0 || b >= L) continue;
           for (std::uint32_t q = 0; q < tm.quads.size(); ++q)
@@ -1417,16 +1537,19 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
         };
         auto quality_at = [&](std::uint32_t j, const Vec2& p) {
           const Vec3 keep = P[k][j];
-          P[k][j] = pos3(p);
+          P[k][j] = pos3(refl && on_mirror[j] ? Vec2{p.x, Vm} : p);  // mirror nodes slide along the line
           double m = 1;
           for (auto q : node_quads[j])
             for (int b : {k - 1, k})
+              if (refl && q >= refl->half_quads) continue;  // the images follow the half
+              else
               if (b >= 0 && b < L) m = std::min(m, scaled_jacobian(hex_at(q, b, flip0)));
           P[k][j] = keep;
           return m;
         };
         std::vector<Vec2>& x = uv_layer[k];
         auto commit = [&](std::uint32_t j) {
+          if (refl && on_mirror[j]) x[j].y = Vm;
           still[k][j] = 0;
           t_layer[k][j] = layer_map[k].t_of_u(x[j].x);
           th_layer[k][j] = plane.theta_of_v(x[j].y);
@@ -1437,6 +1560,18 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       if (moves == 0) break;
     }
   }
+  if (refl)  // every layer symmetric: the image nodes mirror the half's
+    for (int k = 0; k <= L; ++k) {
+      if (!own[k]) continue;
+      for (std::size_t j = 0; j < N; ++j) {
+        if (layer_moved[k] && on_mirror[j]) uv_layer[k][j].y = Vm;
+        if (!is_image[j]) continue;
+        const std::uint32_t o = mirror_of[j];
+        t_layer[k][j] = t_layer[k][o];
+        th_layer[k][j] = 2 * theta_m - th_layer[k][o];
+        if (layer_moved[k]) uv_layer[k][j] = mirror_uv(uv_layer[k][o]);
+      }
+    }
   for (int k = 0; k <= L; ++k) {
     if (!layer_moved[k]) continue;
     for (std::size_t q = 0; q < tm.quads.size(); ++q)
@@ -1447,17 +1582,6 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
 
   // ---- masks: per (quad, band) the hex is kept when its centroid is inside the segment's
   // component (or else another component of the column) -----------------------------------
-  std::vector<std::int32_t> comp_order_base;
-  for (const ColumnSegment& seg : column.segments) comp_order_base.push_back(seg.component);
-  for (std::int32_t c : column.components)
-    if (c >= 0 && c < static_cast<std::int32_t>(assembly.components.size())) comp_order_base.push_back(c);
-  std::map<std::int32_t, std::unique_ptr<detail::SolidInside>> inside;
-  auto solid = [&](std::int32_t c) -> const detail::SolidInside& {
-    auto it = inside.find(c);
-    if (it == inside.end())
-      it = inside.emplace(c, std::make_unique<detail::SolidInside>(assembly.components[c].mesh, assembly.components[c].name)).first;
-    return *it->second;
-  };
   auto cell_of = [&](std::int32_t g, std::int32_t c) {
     if (column.segments[g].component == c) return column.segments[g].cell;
     for (const ColumnSegment& seg : column.segments)
@@ -1483,7 +1607,21 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     std::vector<std::int32_t> order = {column.segments[g].component};
     for (std::int32_t c : comp_order_base)
       if (std::find(order.begin(), order.end(), c) == order.end()) order.push_back(c);
+    // Reflected: an image quad takes its half quad's decision (symmetric masks).
+    const std::size_t Qh = refl ? refl->half_quads : tm.quads.size();
+    std::vector<std::int64_t> decision(Qh, -1);  // index into kept, or -1 masked out
     for (std::size_t q = 0; q < tm.quads.size(); ++q) {
+      if (q >= Qh) {
+        const std::int64_t d = decision[q - Qh];
+        if (d < 0) {
+          ++res.masked_out;
+          continue;
+        }
+        Kept h = kept[static_cast<std::size_t>(d)];
+        h.quad = static_cast<std::uint32_t>(q);
+        kept.push_back(h);
+        continue;
+      }
       const Quad& Q = tm.quads[q];
       Vec3 c{0, 0, 0};
       for (int i = 0; i < 4; ++i) c += lower[Q[i]] + upper[Q[i]];
@@ -1512,6 +1650,7 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
             best = seg.cell;
         if (best >= 0) cell = best;
       }
+      decision[q] = static_cast<std::int64_t>(kept.size());
       kept.push_back({b, static_cast<std::uint32_t>(q), hit, cell});
     }
   }
@@ -1532,7 +1671,13 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
     if (hex_volume(corners(h, false)) < 0) ++negative;
   const bool flip = 2 * negative > kept.size();
   res.min_scaled_jacobian = kept.empty() ? 0.0 : 1.0;
-  for (const Kept& h : kept) res.min_scaled_jacobian = std::min(res.min_scaled_jacobian, scaled_jacobian(corners(h, flip)));
+  std::size_t ge_half = 0;
+  for (const Kept& h : kept) {
+    const double sj = scaled_jacobian(corners(h, flip));
+    res.min_scaled_jacobian = std::min(res.min_scaled_jacobian, sj);
+    ge_half += sj >= 0.5;
+  }
+  res.share_scaled_jacobian_ge_0_5 = kept.empty() ? 0.0 : static_cast<double>(ge_half) / static_cast<double>(kept.size());
 
   // ---- nodes by index arithmetic: sector s owns every (layer, node) but the θ1 side, which is
   // sector s+1's θ0 side --------------------------------------------------------------------
@@ -1580,9 +1725,38 @@ ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, c
       mesh.kind_ids.push_back(static_cast<std::int32_t>(CellKind::kSector));
     }
   for (const Component& c : assembly.components) mesh.component_names.push_back(c.name);
-  res.direct_hexahedra = kept.size();
-  res.direct_quadrilaterals = tm.quads.size();
+  // Reflected: the half's hexes and quads are generated, their mirror images patterned.
+  const std::size_t Qh = refl ? refl->half_quads : tm.quads.size();
+  res.direct_hexahedra = 0;
+  for (const Kept& h : kept)
+    if (h.quad < Qh) ++res.direct_hexahedra;
+  res.direct_quadrilaterals = Qh;
+  res.reflected = refl != nullptr;
+  res.reflection_note = reflection_note;
   return res;
+}
+
+}  // namespace
+
+ColumnMeshResult mesh_swept_column(const Assembly& assembly, const Axis& axis, const Column& column,
+                                   const ColumnMeshInput& input) {
+  if (!column.reflected) return mesh_column(assembly, axis, column, input, false);
+  // A reflected column keeps its half-sector mesh only within the quality bounds of the swept
+  // hexes (the half's section is chosen in 2D; the layers' blend near the mirror line can
+  // still be worse than the whole sector's): else the whole sector, with the reason.
+  std::string why;
+  try {
+    ColumnMeshResult r = mesh_column(assembly, axis, column, input, true);
+    if (!r.reflected || (r.min_scaled_jacobian >= kReflectedMinScaledJacobian && r.share_scaled_jacobian_ge_0_5 >= kReflectedMinShare))
+      return r;
+    why = "the half-sector mesh has min scaled Jacobian " + std::to_string(r.min_scaled_jacobian) + ", " +
+          std::to_string(100 * r.share_scaled_jacobian_ge_0_5) + " % >= 0.5";
+  } catch (const Error& e) {
+    why = std::string("the half-sector mesh failed: ") + e.what();
+  }
+  ColumnMeshResult r = mesh_column(assembly, axis, column, input, false);
+  r.reflection_note = why;
+  return r;
 }
 
 }  // namespace symhex

@@ -6,6 +6,7 @@
 /// reflection) into all `order` sectors.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "symhex/core/assembly.h"
@@ -48,7 +49,13 @@ struct ColumnMeshResult {
   std::size_t direct_hexahedra = 0;     ///< hexes of the master sector (or half sector when reflected)
   std::size_t direct_quadrilaterals = 0;  ///< quads of the master cross-section
   double min_scaled_jacobian = 0;
+  double share_scaled_jacobian_ge_0_5 = 0;  ///< of the master's hexes, in [0, 1]
   std::size_t masked_out = 0;       ///< (quad, layer) pairs left void by the masks
+  /// Column::reflected and meshed so: the half cross-section [θ0, θm] meshed, the other half
+  /// its mirror image node for node (direct counts are the half's).
+  bool reflected = false;
+  /// Column::reflected but meshed as a whole sector: why (empty otherwise).
+  std::string reflection_note;
 };
 
 /// Meshes one column. Node positions on the column's outer faces are computed exactly as
@@ -84,7 +91,17 @@ struct ColumnMeshResult {
 ///   * Pattern: sector s has θ + 2πs/n (list nodes by index j + s·M/n); its θ1 side nodes are
 ///     sector s+1's θ0 side nodes by index (n = 1: the sector's own θ0 side). Nodes unused by
 ///     kept hexes are not emitted. Orientation is fixed once so the master's hexes have
-///     positive volume. Column::reflected is ignored (the full sector is meshed).
+///     positive volume.
+///   * Reflection (Column::reflected, mirror_theta = θ0 + π/n the list node K/2): the half
+///     cross-section V <= V(θm) is meshed (loops cut by the mirror line become part of the
+///     half's boundary, loops beyond it must be mirror images of loops before it) and mirrored
+///     node for node; the mirror line's nodes keep θ = θm on every layer, every layer's nodes
+///     and every mask decision on the far half are the mirror images of the near half's, so
+///     the column mesh is mirror-symmetric in θm to rounding. Sections with sub-strip lines or
+///     walls, odd K, or a half that cannot be built are meshed whole (reflection_note says why);
+///     so is a column whose mirrored half has more material quads (quads × bands in which their
+///     region is material) than the whole sector's section, or whose half-sector hexes fall
+///     below min scaled Jacobian 0.3 or 95 % >= 0.5.
 /// @throws GeometryError naming the column (and component) when the input is inconsistent
 ///         (order, divisions not a multiple of it, θ0 off the list, layer counts, r <= 0),
 ///         a feature leaves the master sector or touches its boundary, the cross-section
