@@ -138,7 +138,8 @@ namespace {
 
 /// mesh_emr on `e`, then the checks every complete mesh must pass; the hexes of each column are
 /// a multiple of its order (the master sector patterned). Returns the hex count.
-std::size_t check_complete_mesh(const char* what, const test::DecomposeRun& r, const Emr& e, bool quality = true) {
+std::size_t check_complete_mesh(const char* what, const test::DecomposeRun& r, const Emr& e, bool quality = true,
+                                CheckAgainstResult* out = nullptr) {
   const EmrMeshResult m = mesh_emr(r.assembly, e, {});
   std::string warnings;
   for (const auto& w : m.warnings) warnings += w + "\n";
@@ -158,6 +159,7 @@ std::size_t check_complete_mesh(const char* what, const test::DecomposeRun& r, c
     CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
   }
   CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
+  if (out) *out = c;
   REQUIRE(m.mesh.cell_ids.size() == m.mesh.hexes.size());
   for (const auto& col : e.columns) {
     std::set<std::int32_t> cells;
@@ -239,6 +241,28 @@ TEST_CASE("mcad spur gear: symhex mesh meshes it complete, the C30 teeth include
   CHECK(check["min_scaled_jacobian"].get<double>() >= 0.3);
   CHECK(check["share_scaled_jacobian_ge_0_5"].get<double>() >= 0.95);
   CHECK(std::abs(check["volume_deviation_rel"].get<double>()) <= 0.01);
+}
+
+// At H = 1 the list has 180 nodes and the tip land's middle (12 deg, 0.76 deg clear of the flanks)
+// is one; the root land's middle (1.09 deg clear) is preferred, so the cut runs through a gap and
+// the root circle is a line (through a tooth, the gaps were thin U walls: 93.1 % >= 0.5).
+TEST_CASE("mcad spur gear at H = 1: the teeth's cut in a gap, the mesh complete and clean", "[decompose][gear][real][mesh]") {
+  DecomposeOptions o;
+  o.size_abs = 1.0;
+  const test::DecomposeRun r =
+      test::run_decompose_file(test::shared_data("mcad_spur_gear/spur_gear.stl").string(), o, true, false);
+  const Column* teeth = nullptr;
+  for (const auto& col : r.fine.columns)
+    if (col.order == 30) teeth = &col;
+  REQUIRE(teeth != nullptr);
+  INFO(teeth->note);
+  CHECK(std::fmod(teeth->theta0_rad * 180 / M_PI + 360, 12.0) == Approx(6).margin(1.0));
+  CHECK(teeth->substrip_lines.size() == 1);
+  // symhex mesh --size 1: the lowest hexes are the C6 holes' column's (0.305); in-process 0.298.
+  CheckAgainstResult c;
+  check_complete_mesh("spur gear H 1", r, r.fine, false, &c);
+  CHECK(c.check.min_scaled_jacobian >= 0.25);
+  CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
 }
 
 TEST_CASE("mcad spur gear: every column's hexes are a multiple of its order, both intents", "[decompose][gear][real][mesh]") {

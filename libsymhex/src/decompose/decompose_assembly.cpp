@@ -1423,8 +1423,12 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
         // step (the spur gear's C30 teeth: the gap between the flanks of one instance's U is a
         // 1.5 deg tip land, the list steps 4 deg, and the node 2 deg off is on a flank). Then
         // the list node of one period round the gap's middle that is farthest from every facet
-        // of the column's features (ties: nearest the middle, then lowest index).
-        if (cut_clearance(col, col.theta0_rad) <= 0) {
+        // of the column's features (ties: nearest the middle, then lowest index). Also when that
+        // node is more than 1.25 x as clear as the nearest one (the spur gear at H = 1: the 12
+        // deg tip land, 0.76 deg clear, is a node, the root land 1.09 deg clear: a cut through
+        // the teeth's void gap gets a root line, one through a tooth leaves thin U-shaped gaps).
+        const double clear0 = cut_clearance(col, col.theta0_rad);
+        if (clear0 < 1e299) {
           const std::int32_t per_period = std::max(1, ag.divisions / std::max(1, col.order));
           double best_c = 0, best_d = 1e300, best_t = col.theta0_rad;
           for (std::int32_t q = -per_period; q <= per_period; ++q) {
@@ -1435,10 +1439,11 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
               best_t = t;
             }
           }
-          if (best_c > 0) {
+          if (best_c > 0 && (clear0 <= 0 || best_c > 1.25 * clear0)) {
             std::ostringstream n;
-            n << "sector cut moved from the list node " << col.theta0_rad << " (on a facet of a feature) to " << wrap_2pi(best_t)
-              << " (" << best_c * 180 / M_PI << " deg clear of every facet); ";
+            n << "sector cut moved from the list node " << col.theta0_rad << " ("
+              << (clear0 <= 0 ? std::string("on a facet of a feature") : std::to_string(clear0 * 180 / M_PI) + " deg clear") << ") to "
+              << wrap_2pi(best_t) << " (" << best_c * 180 / M_PI << " deg clear of every facet); ";
             col.note += n.str();
             col.theta0_rad = wrap_2pi(best_t);
           }
