@@ -2,8 +2,12 @@
 // T-junctions split (a long edge of one piece against two short edges of its neighbours),
 // edges used once chained into loops (chain_segments, shared with the Nef path).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <tuple>
 #include <map>
 #include <numeric>
 #include <unordered_map>
@@ -20,26 +24,69 @@ struct UnionFind {
   void unite(int a, int b) { p[find(a)] = find(b); }
 };
 
+// Welds points within `cell` of an earlier one to it. The result is that of scanning the 27 cells
+// (of size `cell`, rounded) around the point in order and, in each, the points in insertion order,
+// returning the first within `cell`; it is found faster: stored points are pairwise farther apart
+// than `cell`, so a point equal to a stored one can weld to that one only (a map of exact
+// coordinates), and otherwise the stored points within `cell` are looked up in a grid of 2 cells
+// (8 lookups instead of 27), the one the scan would meet first kept.
 struct Welder {
   double cell;
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  struct Exact {
+    double x, y, z;
+    bool operator==(const Exact& o) const { return x == o.x && y == o.y && z == o.z; }
+  };
+  struct ExactHash {
+    std::size_t operator()(const Exact& e) const {
+      std::uint64_t h = 1469598103934665603ull;
+      for (const double d : {e.x, e.y, e.z}) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &d, sizeof bits);
+        h = (h ^ bits) * 1099511628211ull;
+      }
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<Exact, int, ExactHash> exact;            // lookups only
+  std::unordered_map<std::int64_t, std::vector<int>> grid;    // cells of 2 × cell; lookups only
   std::vector<Vec3> points;
+  std::vector<std::array<std::int64_t, 3>> fine;              // per point: its cell of size `cell`
   static std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) {
     return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
   }
   int add(const Vec3& p) {
-    const std::int64_t i = std::llround(p.x / cell), j = std::llround(p.y / cell), k = std::llround(p.z / cell);
-    for (std::int64_t a = i - 1; a <= i + 1; ++a)
-      for (std::int64_t b = j - 1; b <= j + 1; ++b)
-        for (std::int64_t c = k - 1; c <= k + 1; ++c) {
-          auto it = grid.find(key(a, b, c));
+    const auto hit = exact.find({p.x, p.y, p.z});
+    if (hit != exact.end()) return hit->second;
+    const std::array<std::int64_t, 3> f{std::llround(p.x / cell), std::llround(p.y / cell), std::llround(p.z / cell)};
+    const double coarse = 2 * cell, reach = cell * (1 + 1e-9);
+    std::int64_t lo[3], hi[3];
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = static_cast<std::int64_t>(std::floor((p[c] - reach) / coarse));
+      hi[c] = static_cast<std::int64_t>(std::floor((p[c] + reach) / coarse));
+    }
+    int best = -1;
+    for (std::int64_t a = lo[0]; a <= hi[0]; ++a)
+      for (std::int64_t b = lo[1]; b <= hi[1]; ++b)
+        for (std::int64_t c = lo[2]; c <= hi[2]; ++c) {
+          const auto it = grid.find(key(a, b, c));
           if (it == grid.end()) continue;
-          for (int id : it->second)
-            if (distance(points[id], p) <= cell) return id;
+          for (const int id : it->second) {
+            const auto& g = fine[id];
+            if (std::llabs(g[0] - f[0]) > 1 || std::llabs(g[1] - f[1]) > 1 || std::llabs(g[2] - f[2]) > 1) continue;
+            if (distance(points[id], p) > cell) continue;
+            if (best < 0 || std::tie(g[0], g[1], g[2], id) < std::tie(fine[best][0], fine[best][1], fine[best][2], best))
+              best = id;
+          }
         }
+    if (best >= 0) return best;
+    const int id = static_cast<int>(points.size());
     points.push_back(p);
-    grid[key(i, j, k)].push_back(static_cast<int>(points.size()) - 1);
-    return static_cast<int>(points.size()) - 1;
+    fine.push_back(f);
+    exact.emplace(Exact{p.x, p.y, p.z}, id);
+    grid[key(static_cast<std::int64_t>(std::floor(p.x / coarse)), static_cast<std::int64_t>(std::floor(p.y / coarse)),
+             static_cast<std::int64_t>(std::floor(p.z / coarse)))]
+        .push_back(id);
+    return id;
   }
 };
 
@@ -91,7 +138,8 @@ std::vector<SegmentChain> chain_segments(const std::vector<std::pair<std::int32_
 PieceLoops extract_imprint_loops(const std::vector<std::vector<Vec3>>& polygons, double weld_abs) {
   PieceLoops out;
   if (polygons.empty()) return out;
-  Welder w{std::max(weld_abs, 1e-300), {}, {}};
+  Welder w;
+  w.cell = std::max(weld_abs, 1e-300);
   std::vector<std::vector<int>> ids(polygons.size());
   for (std::size_t p = 0; p < polygons.size(); ++p)
     for (const Vec3& v : polygons[p]) {

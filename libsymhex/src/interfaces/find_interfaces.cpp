@@ -780,7 +780,7 @@ InterfaceResult find_interfaces(const Assembly& assembly, const ClassifyResult& 
       nz.merge_coplanar = options.merge_coplanar_facets;
       nz.clip_submesh = options.clip_zone_submesh;
       for (int s = 0; s < 2; ++s)
-        if (closed_of[comp[s]] < 0) closed_of[comp[s]] = detail::has_closed_edges(assembly.components[comp[s]].mesh) ? 1 : 0;
+        if (closed_of[comp[s]] < 0) closed_of[comp[s]] = curvature(comp[s]).has_closed_edges() ? 1 : 0;
       nz.a_closed = closed_of[comp[0]];
       nz.b_closed = closed_of[comp[1]];
       nz.theta0 = in.theta0_rad;

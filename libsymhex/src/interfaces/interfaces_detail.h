@@ -48,8 +48,12 @@ class FacetCurvatureCache {
     return sagitta_[t];
   }
 
+  /// has_closed_edges of the mesh, from the same vertex star (measured once).
+  bool has_closed_edges();
+
  private:
   void measure(std::int32_t t);
+  int closed_ = -1;
   const TriangleMesh* mesh_ = nullptr;
   double sharp_rad_ = 0;
   std::vector<std::uint32_t> start_, star_;  ///< vertex -> triangles (CSR)
@@ -184,7 +188,8 @@ std::vector<std::size_t> summarise_contact_facets(std::vector<std::vector<std::v
                                                   std::vector<std::array<double, 6>>& boxes);
 
 /// Every directed edge of the mesh used by exactly one triangle and its reverse by exactly one
-/// (a closed, consistently oriented surface; what PMP::clip's closed input needs). Linear time.
+/// (a closed, consistently oriented surface; what PMP::clip's closed input needs). Linear time
+/// (measure_facet_curvature.cpp: FacetCurvatureCache::has_closed_edges on a cache of its own).
 bool has_closed_edges(const TriangleMesh& mesh);
 
 /// Both zone clips of each side of a zone, compared (tests): the local clip and PMP::clip of the

@@ -3,7 +3,8 @@
 // is not the global one (a pin in a hole of a flange): there the triangles' angular span
 // about the global axis says nothing about how far a facet departs from the true surface.
 // The stage asks for the zone and crossing triangles only (a third of the lug models), so the
-// values are measured per triangle on first request, from a vertex -> triangle star (CSR).
+// values are measured per triangle on first request, from a vertex -> triangle star (CSR), which
+// also answers whether the mesh is closed (has_closed_edges: the Nef and planar paths need it).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -80,6 +81,39 @@ void FacetCurvatureCache::measure(std::int32_t t) {
       sagitta_[t] = std::max(sagitta_[t], 0.5 * width * std::tan(phi / 4));
     }
   }
+}
+
+bool FacetCurvatureCache::has_closed_edges() {
+  if (closed_ >= 0) return closed_ != 0;
+  const TriangleMesh& mesh = *mesh_;
+  closed_ = mesh.triangles.empty() ? 0 : 1;
+  for (const auto& tri : mesh.triangles)
+    for (int k = 0; k < 3 && closed_; ++k) {
+      const auto u = tri[k], v = tri[(k + 1) % 3];
+      if (u == v) {
+        closed_ = 0;
+        break;
+      }
+      int forward = 0, backward = 0;
+      for (std::uint32_t i = start_[u]; i < start_[u + 1]; ++i) {
+        if (i > start_[u] && star_[i - 1] == star_[i]) continue;
+        const auto& o = mesh.triangles[star_[i]];
+        for (int j = 0; j < 3; ++j) {
+          forward += o[j] == u && o[(j + 1) % 3] == v;
+          backward += o[j] == v && o[(j + 1) % 3] == u;
+        }
+      }
+      if (forward != 1 || backward != 1) closed_ = 0;
+    }
+  return closed_ != 0;
+}
+
+bool has_closed_edges(const TriangleMesh& mesh) {
+  const std::size_t nv = mesh.vertices.size();
+  for (const auto& tri : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (static_cast<std::size_t>(tri[k]) >= nv) return false;
+  return FacetCurvatureCache(mesh, 0).has_closed_edges();
 }
 
 FacetCurvature measure_facet_curvature(const TriangleMesh& mesh, double sharp_rad) {

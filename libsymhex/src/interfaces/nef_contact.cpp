@@ -563,38 +563,6 @@ NefContact compute_nef_contact(const NefZone& zone) {
   return out;
 }
 
-bool has_closed_edges(const TriangleMesh& mesh) {
-  const std::size_t n = mesh.triangles.size(), nv = mesh.vertices.size();
-  std::vector<std::uint32_t> start(nv + 1, 0), star(3 * n);
-  for (const auto& tri : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      if (static_cast<std::size_t>(tri[k]) >= nv) return false;
-      ++start[tri[k] + 1];
-    }
-  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t t = 0; t < n; ++t)
-      for (int k = 0; k < 3; ++k) star[fill[mesh.triangles[t][k]]++] = static_cast<std::uint32_t>(t);
-  }
-  for (const auto& tri : mesh.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const auto u = tri[k], v = tri[(k + 1) % 3];
-      if (u == v) return false;
-      int forward = 0, backward = 0;
-      for (std::uint32_t i = start[u]; i < start[u + 1]; ++i) {
-        if (i > start[u] && star[i - 1] == star[i]) continue;
-        const auto& o = mesh.triangles[star[i]];
-        for (int j = 0; j < 3; ++j) {
-          forward += o[j] == u && o[(j + 1) % 3] == v;
-          backward += o[j] == v && o[(j + 1) % 3] == u;
-        }
-      }
-      if (forward != 1 || backward != 1) return false;
-    }
-  return n > 0;
-}
-
 ZoneClipComparison compare_zone_clips(const NefZone& zone) {
   ZoneClipComparison out;
   EMesh prism;
