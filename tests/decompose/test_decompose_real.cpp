@@ -232,8 +232,9 @@ TEST_CASE("mcad spur gear: a C6 column for the holes and a C30 column for the st
   for (const auto& c : r.emr.columns)
     if (c.order == 30) {
       // From the teeth's root (r 23.1) down into the rim's revolve region (22.15 since the rim is
-      // a region of the meridian arrangement, session 7; 23.1 before, when it was none).
-      CHECK(c.strip_lo >= 22.0);
+      // a region of the meridian arrangement, session 7; 23.1 before, when it was none; 21.18
+      // since session 8: H below the root circle, a sub-strip line, docs/emr.md "Free tip circles").
+      CHECK(c.strip_lo >= 21.0);
       CHECK(c.strip_lo <= 23.2);
       CHECK(c.strip_hi == Approx(26.67).margin(0.1));
     }

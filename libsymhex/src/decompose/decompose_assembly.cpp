@@ -763,6 +763,39 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
           n << " (a gap reaching the free side): sub-strip line(s) there; ";
           cols[i].substrips.insert(cols[i].substrips.end(), add.begin(), add.end());
           std::sort(cols[i].substrips.begin(), cols[i].substrips.end());
+          // The material between a strip line widened into material and the nearest cut line is
+          // a ring the layers cross against the line's free nodes: at least H thick (H/2 left one
+          // skewed row: the spur gear's ring at H = 1, 33 % >= 0.5), never past the material on
+          // the centre line, snapped onto an arrangement vertex within H/4, not into another column.
+          ColumnBuild w = cols[i];
+          double mlo = w.strip_lo, mhi = w.strip_hi;
+          for (const auto& iv : material_intervals(1, centres[i]))
+            if (iv.first <= w.strip_lo + eps && iv.second >= w.strip_hi - eps) { mlo = iv.first; mhi = iv.second; }
+          auto snap_near = [&](double v, double keep_lo, double keep_hi) {
+            double best = v, bd = 0.25 * H;
+            for (const Vec2& p : arr.vertices) {
+              if (p.y < w.ext_lo - 0.25 * H || p.y > w.ext_hi + 0.25 * H || (p.x > keep_lo && p.x < keep_hi)) continue;
+              if (std::abs(p.x - v) < bd) { bd = std::abs(p.x - v); best = p.x; }
+            }
+            return best;
+          };
+          const double l_lo = w.substrips.front(), l_hi = w.substrips.back();
+          if (l_lo - w.strip_lo < H && w.strip_lo > mlo + eps)
+            w.strip_lo = std::max({mlo, 0.5 * w.strip_lo, snap_near(l_lo - H, l_lo - 0.5 * H, 1e300)});
+          if (w.strip_hi - l_hi < H && w.strip_hi < mhi - eps)
+            w.strip_hi = std::min(mhi, snap_near(l_hi + H, -1e300, l_hi + 0.5 * H));
+          bool clear = true;
+          for (std::size_t j = 0; j < cols.size(); ++j) {
+            if (j == i) continue;
+            const ColumnBuild& o = j < i ? cols[j] : raw[j];
+            if (o.radial_strip || std::min(o.ext_hi, w.ext_hi) - std::max(o.ext_lo, w.ext_lo) <= eps) continue;
+            if (std::min(o.strip_hi, w.strip_hi) - std::max(o.strip_lo, w.strip_lo) > -0.5 * H) clear = false;
+          }
+          if (clear && (w.strip_lo != cols[i].strip_lo || w.strip_hi != cols[i].strip_hi)) {
+            n << "strip widened to r " << w.strip_lo << " - " << w.strip_hi << " (H beyond the cut lines); ";
+            cols[i].strip_lo = w.strip_lo;
+            cols[i].strip_hi = w.strip_hi;
+          }
           extent_union(cols[i], raw[i].ext_lo, raw[i].ext_hi);
           cols[i].note += n.str();
         }
