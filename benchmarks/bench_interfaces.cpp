@@ -184,16 +184,18 @@ void bench_case(const std::string& name, const std::vector<Component>& comps) {
       "find_interfaces, predicates + Nef_polyhedron_3 on the master sector zone (planar_contact = false, session 7)");
   InterfaceOptions whole_clip;
   whole_clip.clip_zone_submesh = false;
+  whole_clip.planar_contact = false;  // the clip is the Nef path's
   row("stage_nef_whole_clip", timed_stage(whole_clip, false),
-      "find_interfaces, predicates + Nef, clip_zone_submesh = false (both whole meshes clipped to the zone, session 6)");
+      "find_interfaces, predicates + Nef, clip_zone_submesh = false, planar_contact = false (both whole meshes clipped to the zone, session 6)");
   InterfaceOptions whole;
   whole.use_zone_symmetry = false;
   row("stage_nef_whole_turn", timed_stage(whole, false),
-      "find_interfaces, predicates + Nef, use_zone_symmetry = false (the pair test on the whole turn)");
+      "find_interfaces, the default with use_zone_symmetry = false (the pair test on the whole turn)");
   whole.merge_coplanar_facets = false;
   whole.clip_zone_submesh = false;
+  whole.planar_contact = false;
   row("stage_nef_session5", timed_stage(whole, false),
-      "find_interfaces, predicates + Nef, zone symmetry, coplanar merge and local clip off (session 5's algorithm)");
+      "find_interfaces, predicates + Nef, zone symmetry, coplanar merge, local clip and planar contact off (session 5's algorithm)");
   row("corefine", in_child([&] {
         Mesh ma, mb;
         double area = 0;
