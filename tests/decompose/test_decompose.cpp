@@ -306,15 +306,38 @@ TEST_CASE("rim slots: the column meshes complete and clean", "[decompose][mesh]"
 // 6 wide slots on a 120-facet rim: the regression of 2b6092c (18 duplicate nodes, 94.9 % of hexes
 // >= 0.5). The duplicates were two interior nodes of the section's free face 2.6e-4 apart: the
 // quad smoother, scored by the scaled Jacobian (blind to edge length), had pulled a node onto its
-// neighbour. The corner split only changed which mesh the count rule kept (the size-0.5 retry);
-// the smoother now refuses moves that leave an edge shorter than 1/10 of the node's mean edge.
-// [!mayfail] again since session 8: the default size is L / 40 with L from the axis frame (the
-// same for a turned or tilted copy); for this rim L grew (the slots lie at the world box's
-// extremes), H 4.25 and 94.9 % >= 0.5. A size scan shows the fixture was passing by luck: H 4.1
-// 96.5 %, 4.5 94.3 %, 4.6 min SJ 0.294, 4.8 100 %, with hex counts jumping 2,232 - 11,784 (the
-// column mesher's retry factors): the free-face mesh of wide slots on this rim is fragile.
-TEST_CASE("rim slots: 6 wide slots on a 120-facet rim mesh complete and clean", "[decompose][mesh][!mayfail]") {
+// neighbour; the smoother now refuses moves that leave an edge shorter than 1/10 of the node's
+// mean edge. Session 8 (default H = L / 40 = 4.25 with L from the axis frame): 94.9 % again,
+// and a size scan was fragile (H 4.5 94.3 %, 4.6 min SJ 0.294). The bad hexes were the column's
+// section quads in the ligament of thickness ~0.55 H between the slots' bottom and the s = 0 arc
+// (r 46-48, next to the bottom corners, every layer): the U-shaped face around the slot
+// classifies as submappable, but interval assignment gave each slot wall as many intervals as the
+// periodic sides (the loop equations balance either way), so the slot's bottom lay on the arc's
+// row in the integer plane, the submap degenerated and the face fell back to a free mesh of split
+// triangles there. The quad mesher now asks facing sides of a submap to stay one interval apart.
+TEST_CASE("rim slots: 6 wide slots on a 120-facet rim mesh complete and clean", "[decompose][mesh]") {
   check_column_meshes_clean(models::make_rim_slots(6, 120, 8.0, 12.0));
+}
+
+// The same fixture over target sizes H 3.6 - 5.0 (step 0.1): every mesh complete and within the
+// bounds (min SJ 0.3, 95 % >= 0.5, volume within 1 %).
+TEST_CASE("rim slots: 6 wide slots mesh clean at every size from 3.6 to 5.0", "[decompose][mesh]") {
+  const auto f = models::make_rim_slots(6, 120, 8.0, 12.0);
+  for (int k = 36; k <= 50; ++k) {
+    DecomposeOptions o;
+    o.size_abs = k / 10.0;
+    INFO("H = " << o.size_abs);
+    const Run r = decompose(single(f.mesh), o);
+    const EmrMeshResult m = mesh_emr(r.assembly, r.fine, {});
+    CHECK(m.unmeshed_cells.empty());
+    const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
+    CHECK(c.check.inverted == 0);
+    CHECK(c.check.duplicate_nodes == 0);
+    CHECK(c.check.open_boundary_edges == 0);
+    CHECK(c.check.min_scaled_jacobian >= 0.3);
+    CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
+    CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
+  }
 }
 
 // The lugs' column is split into sub-strips; the box lugs united with the faceted hub leave

@@ -522,11 +522,95 @@ QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOpt
       }
     }
   }
-  const IntervalSolution sol = solve_intervals(prob, options.intervals);
+  IntervalSolution sol = solve_intervals(prob, options.intervals);
+  // A submap's loop equations only balance the loop; they do not keep two sides that face
+  // each other across the region apart in the integer plane (a slot's bottom on the row of
+  // the arc below it when the slot's walls take all the rows of the periodic sides: the
+  // grid degenerates and the region falls back to a poor free mesh). Where the solution
+  // puts such a pair (a +i and a −i use, or a +j and a −j use, overlapping along their
+  // direction, each on the other's interior side in the plane) less than one interval
+  // apart, ask (softly, as the loop equations) for one interval at least, with a slack
+  // count >= 1, and solve again. Regions whose sides all stay apart are untouched.
+  {
+    bool added = false;
+    for (std::size_t r = 0; r < nr; ++r) {
+      RegionPlan& plan = plans[r];
+      if (!plan.structured || plan.mapped || plan.forced || in.regions[r].loops.size() != 1) continue;
+      bool balanced = true;
+      for (int v : sol.violated_soft)
+        if (std::find(plan.loop_equations.begin(), plan.loop_equations.end(), v) != plan.loop_equations.end()) balanced = false;
+      if (!balanced) continue;
+      const auto& loop = in.regions[r].loops[0];
+      const std::size_t m = loop.size();
+      std::vector<std::map<int, int>> ci(m + 1), cj(m + 1);  // integer (i, j) of each junction, per curve coefficient
+      for (std::size_t k = 0; k < m; ++k) {
+        ci[k + 1] = ci[k];
+        cj[k + 1] = cj[k];
+        const int c = loop[k].curve, d = plan.dirs[k];
+        if (d == 0) ci[k + 1][c] += 1;
+        if (d == 2) ci[k + 1][c] -= 1;
+        if (d == 1) cj[k + 1][c] += 1;
+        if (d == 3) cj[k + 1][c] -= 1;
+      }
+      auto eval = [&](const std::map<int, int>& e) {
+        long v = 0;
+        for (const auto& [c, a] : e) v += static_cast<long>(a) * sol.counts[static_cast<std::size_t>(c)];
+        return v;
+      };
+      auto ends_of = [&](std::size_t k, Vec2& a, Vec2& b) {
+        const auto& p = poly[static_cast<std::size_t>(loop[k].curve)];
+        a = loop[k].reversed ? p.back() : p.front();
+        b = loop[k].reversed ? p.front() : p.back();
+      };
+      for (int axis = 0; axis < 2; ++axis) {  // 0: +i / −i uses (apart in j), 1: +j / −j uses (apart in i)
+        const auto& along = axis == 0 ? ci : cj;
+        for (std::size_t a = 0; a < m; ++a) {
+          if (plan.dirs[a] != axis) continue;
+          for (std::size_t b = 0; b < m; ++b) {
+            if (plan.dirs[b] != axis + 2) continue;
+            const long a0 = eval(along[a]), a1 = eval(along[a + 1]), b1 = eval(along[b]), b0 = eval(along[b + 1]);
+            if (std::min(a1, b1) - std::max(a0, b0) <= 0) continue;  // no overlap along the direction
+            std::map<int, int> sep = axis == 0 ? cj[b] : ci[a];  // J_b − J_a, or I_a − I_b
+            for (const auto& [c, v] : (axis == 0 ? cj[a] : ci[b])) sep[c] -= v;
+            if (eval(sep) >= 1) continue;
+            Vec2 pa0, pa1, pb0, pb1;
+            ends_of(a, pa0, pa1);
+            ends_of(b, pb0, pb1);
+            const Vec2 ma = (pa0 + pa1) * 0.5, mb = (pb0 + pb1) * 0.5;
+            if (!(cross(pa1 - pa0, mb - ma) > 0 && cross(pb1 - pb0, ma - mb) > 0)) continue;
+            IntervalCurve slack;
+            slack.name = region_name(in, r) + ": rows between facing sides";
+            slack.target = 1;
+            slack.min = 1;
+            slack.weight = 1e-3;
+            const int s_idx = static_cast<int>(prob.curves.size());
+            prob.curves.push_back(slack);
+            IntervalConstraint con;
+            for (const auto& [c, v] : sep)
+              if (v != 0) {
+                con.curves.push_back(c);
+                con.coefficients.push_back(v);
+              }
+            con.curves.push_back(s_idx);
+            con.coefficients.push_back(-1);
+            con.hard = false;
+            con.weight = options.soft_weight;
+            con.label = region_name(in, r) + ": facing sides " + curve_name(in, loop[a].curve) + " and " +
+                        curve_name(in, loop[b].curve) + " one interval apart";
+            plan.loop_equations.push_back(static_cast<int>(prob.constraints.size()));
+            prob.constraints.push_back(std::move(con));
+            added = true;
+          }
+        }
+      }
+    }
+    if (added) sol = solve_intervals(prob, options.intervals);
+  }
   for (int v : sol.violated_soft)
     for (auto& plan : plans)
       if (std::find(plan.loop_equations.begin(), plan.loop_equations.end(), v) != plan.loop_equations.end())
         plan.structured = false;
+  sol.counts.resize(static_cast<std::size_t>(nc));  // without the slack counts
   // --- discretise every curve once ---
   QuadMeshResult res;
   res.curve_counts = sol.counts;
