@@ -338,6 +338,17 @@ TEST_CASE("rim slots: 6 wide slots mesh clean at every size from 3.6 to 5.0", "[
     CHECK(c.check.share_scaled_jacobian_ge_0_5 >= 0.95);
     CHECK(std::abs(c.against.volume_deviation_rel) <= 0.01);
   }
+  // Deterministic: the same mesh node for node when run again (H 4.5, a submapped face).
+  DecomposeOptions o;
+  o.size_abs = 4.5;
+  const Run r1 = decompose(single(f.mesh), o), r2 = decompose(single(f.mesh), o);
+  const EmrMeshResult m1 = mesh_emr(r1.assembly, r1.fine, {}), m2 = mesh_emr(r2.assembly, r2.fine, {});
+  REQUIRE(m1.mesh.nodes.size() == m2.mesh.nodes.size());
+  REQUIRE(m1.mesh.hexes.size() == m2.mesh.hexes.size());
+  bool same = m1.mesh.hexes == m2.mesh.hexes;
+  for (std::size_t i = 0; same && i < m1.mesh.nodes.size(); ++i)
+    same = m1.mesh.nodes[i].x == m2.mesh.nodes[i].x && m1.mesh.nodes[i].y == m2.mesh.nodes[i].y && m1.mesh.nodes[i].z == m2.mesh.nodes[i].z;
+  CHECK(same);
 }
 
 // The lugs' column is split into sub-strips; the box lugs united with the faceted hub leave
