@@ -331,6 +331,8 @@ TEST_CASE("rim slots: 6 wide slots mesh clean at every size from 3.6 to 5.0", "[
     const EmrMeshResult m = mesh_emr(r.assembly, r.fine, {});
     CHECK(m.unmeshed_cells.empty());
     const CheckAgainstResult c = check_hex_mesh_against(m.mesh, r.assembly, {});
+    std::printf("rim slots 6 wide, H %.1f: %zu hexes, min SJ %.3f, %.1f %% >= 0.5\n", o.size_abs, m.mesh.hexes.size(),
+                c.check.min_scaled_jacobian, 100 * c.check.share_scaled_jacobian_ge_0_5);
     CHECK(c.check.inverted == 0);
     CHECK(c.check.duplicate_nodes == 0);
     CHECK(c.check.open_boundary_edges == 0);

@@ -760,6 +760,14 @@ QuadMeshResult mesh_quad_regions_once(const QuadMeshInput& in, const QuadMeshOpt
       }
       for (const Quad& q : quads) best = std::min(best < -1.5 ? 1.0 : best, detail::quad_scaled_jacobian(nodes, q));
       if (method.empty() || quads.empty()) best = -2;
+      // A poor submap (its harmonic interior skewed next to a reversal, e.g. a slot's bottom
+      // corner above a thin ligament) is smoothed as a free mesh is: interior nodes only,
+      // never lowering the smallest scaled Jacobian around a moved node.
+      if (method == "submapped" && best > 0 && best < 0.5) {
+        detail::smooth_quads(nodes, quads, static_cast<std::uint32_t>(node_mark), options.smoothing_iterations);
+        best = 1.0;
+        for (const Quad& q : quads) best = std::min(best, detail::quad_scaled_jacobian(nodes, q));
+      }
     }
     // A meridian region touching the axis: the half O-grid, if better than a poor
     // structured attempt.
