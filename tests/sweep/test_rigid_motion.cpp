@@ -149,3 +149,63 @@ TEST_CASE("rigid motion: hub_casing turned about its own axis gives the same mes
     check_same_mesh(ref, run_mesh(moved, "rigid_spin_out", {"--axis", "0,0,0,0,0,1"}));
   }
 }
+
+namespace {
+
+Json run_decompose(const std::filesystem::path& input, const std::string& tag, const std::vector<std::string>& extra = {}) {
+  const auto out = fresh_dir(tag);
+  std::vector<std::string> args{"decompose", input.string(), "--quiet", "--out", out.string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const auto r = run_symhex(args);
+  INFO(input << ": " << r.err);
+  REQUIRE(r.exit_code == 0);
+  Json rep = Json::parse(read_text(out / "report.json"));
+  rep["_emr"] = Json::parse(read_text(out / "emr.json"));
+  return rep;
+}
+
+void check_same_cells(const Json& a, const Json& b) {
+  REQUIRE(b["cells"].size() == a["cells"].size());
+  for (std::size_t i = 0; i < a["cells"].size(); ++i) {
+    INFO("cell " << i);
+    CHECK(b["cells"][i]["kind"] == a["cells"][i]["kind"]);
+    CHECK(b["cells"][i]["order"] == a["cells"][i]["order"]);
+    CHECK(b["cells"][i]["component"] == a["cells"][i]["component"]);
+    CHECK(b["cells"][i]["volume"].get<double>() == Approx(a["cells"][i]["volume"].get<double>()).epsilon(1e-6));
+  }
+  const auto &ga = a["_emr"]["angular_groups"], &gb = b["_emr"]["angular_groups"];
+  REQUIRE(ga.size() == gb.size());
+  for (std::size_t i = 0; i < ga.size(); ++i) CHECK(ga[i]["divisions"] == gb[i]["divisions"]);
+}
+
+}  // namespace
+
+// The sector cut of a column is chosen from the pattern alone: discs_c10_c4's C10 + C4 holes
+// leave three gaps of the same width per half turn (the widest), and which one the cut takes
+// must not depend on where θ = 0 lies. engine5's cells must keep their numbers.
+TEST_CASE("rigid motion: discs_c10_c4 and engine5 turned about the axis or tilted keep their cells and cuts",
+          "[sweep][cli][decompose]") {
+  for (const std::string name : {"discs_c10_c4", "engine5"}) {
+    INFO(name);
+    const Json ref = run_decompose(bundled_example(name + ".obj"), "rigid_dec_ref_" + name);
+    for (double deg : {7.0, 29.0}) {
+      INFO(deg << " deg about the axis");
+      const double k[3] = {0, 0, 1}, t[3] = {0, 0, 0};
+      const auto dir = fresh_dir("rigid_dec_spin_" + name);
+      move_obj(bundled_example(name + ".obj"), dir / (name + ".obj"), make_motion(k, deg, t));
+      const Json b = run_decompose(dir / (name + ".obj"), "rigid_dec_spin_out_" + name, {"--axis", "0,0,0,0,0,1"});
+      check_same_cells(ref, b);
+      const auto &ca = ref["_emr"]["columns"], &cb = b["_emr"]["columns"];
+      REQUIRE(ca.size() == cb.size());
+      for (std::size_t i = 0; i < ca.size(); ++i) {
+        const double period = 2 * M_PI / ca[i]["order"].get<int>();
+        const double d = std::remainder(cb[i]["theta0"].get<double>() - ca[i]["theta0"].get<double>() - deg * M_PI / 180, period);
+        CHECK(std::abs(d) < 1e-9);
+      }
+    }
+    const double k[3] = {0.6, -0.3, 0.742}, t[3] = {12.5, -7.25, 3.0};
+    const auto dir = fresh_dir("rigid_dec_tilt_" + name);
+    move_obj(bundled_example(name + ".obj"), dir / (name + ".obj"), make_motion(k, 37.0, t));
+    check_same_cells(ref, run_decompose(dir / (name + ".obj"), "rigid_dec_tilt_out_" + name));
+  }
+}

@@ -190,8 +190,16 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
   for (auto e = arr.halfedges_begin(); e != arr.halfedges_end(); ++e)
     if (used(e)) out_edges[e->source()].push_back(e);
   // Deterministic order (the maps above are keyed by handles, i.e. by addresses): vertices
-  // lexicographically by their exact point, each vertex's halfedges by their target's.
-  auto point_less = [](Arr::Vertex_const_handle a, Arr::Vertex_const_handle b) {
+  // lexicographically by their point on a grid of q, then exactly; each vertex's halfedges by
+  // their target's. The grid (far below the sliver width, far above rounding noise) keeps the
+  // order when the input is turned or tilted: r = 90 and r = 90.00000000000001 are one column
+  // of vertices, so the vertex, edge and region numbers, and every tie broken by them later,
+  // do not depend on where the part lies.
+  const double q = std::max(1e-3 * sliver_width, 1e-12);
+  auto grid_key = [q](const Vec2& v) { return std::make_pair(std::llround(v.x / q), std::llround(v.y / q)); };
+  auto point_less = [&](Arr::Vertex_const_handle a, Arr::Vertex_const_handle b) {
+    const auto ka = grid_key(to_vec(a->point())), kb = grid_key(to_vec(b->point()));
+    if (ka != kb) return ka < kb;
     return CGAL::compare_xy(a->point(), b->point()) == CGAL::SMALLER;
   };
   std::vector<Arr::Vertex_const_handle> vorder;
@@ -281,6 +289,37 @@ CellGraphBuild build_cell_graph(const MeridianArrangement& m, const std::vector<
     g.regions.push_back(std::move(r));
     out.region_keys.push_back(keys[f]);
   }
+  // Regions in an order of their own (the faces' order is the arrangement's): each loop rotated
+  // to start at its smallest edge use (every use starts at a break vertex), holes sorted, regions
+  // by their outer loop's edge ids.
+  auto use_less = [](const EdgeUse& a, const EdgeUse& b) { return std::make_pair(a.edge, a.reversed) < std::make_pair(b.edge, b.reversed); };
+  for (CellRegion& r : g.regions) {
+    for (auto& L : r.loops)
+      if (!L.empty()) std::rotate(L.begin(), std::min_element(L.begin(), L.end(), use_less), L.end());
+    if (r.loops.size() > 2)
+      std::sort(r.loops.begin() + 1, r.loops.end(), [&](const auto& a, const auto& b) {
+        return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), use_less);
+      });
+  }
+  std::vector<std::size_t> perm(g.regions.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) perm[i] = i;
+  auto outer_ids = [&](std::size_t i) {
+    std::vector<std::int32_t> ids;
+    for (const EdgeUse& u : g.regions[i].loops[0]) ids.push_back(u.edge);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  std::vector<std::vector<std::int32_t>> ids(perm.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) ids[i] = outer_ids(i);
+  std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+  std::vector<CellRegion> regions;
+  std::vector<FaceKey> region_keys;
+  for (std::size_t i : perm) {
+    regions.push_back(std::move(g.regions[i]));
+    region_keys.push_back(out.region_keys[i]);
+  }
+  g.regions = std::move(regions);
+  out.region_keys = std::move(region_keys);
   return out;
 }
 

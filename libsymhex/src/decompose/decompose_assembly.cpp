@@ -1402,9 +1402,40 @@ Emr decompose_pass(const Assembly& assembly, const ClassifyResult& cls, const Me
     }
     (void)cur;
     if (merged.empty()) { best_lo = 0; best_w = period; }
+    // The widest gap; among gaps as wide within the angular tolerance (the discs' C10 + C4
+    // pattern has three), the one whose sequence of widths going counter-clockwise (gap,
+    // covered arc, gap, ...) is largest, compared with the same tolerance. That choice depends
+    // on the pattern only, not on where θ = 0 lies, so a turned copy is cut at the same place;
+    // gaps whose sequences agree are images of each other under the pattern's symmetry.
+    std::vector<std::pair<double, double>> gaps;  // (lo, width), counter-clockwise
     for (std::size_t i = 0; i < merged.size(); ++i) {
       const double lo = merged[i].second, hi = i + 1 < merged.size() ? merged[i + 1].first : merged[0].first + period;
-      if (hi - lo > best_w) { best_w = hi - lo; best_lo = lo; }
+      if (hi - lo > 0) gaps.push_back({lo, hi - lo});
+    }
+    const double r_out = col.radial_strip ? std::max(std::abs(col.strip_lo), std::abs(col.strip_hi)) : col.strip_hi;
+    const double atol = tol.contact_abs() / std::max(r_out, tol.contact_abs());
+    auto sequence = [&](std::size_t k) {
+      std::vector<double> seq;
+      const std::size_t m = gaps.size();
+      for (std::size_t q = 0; q < m; ++q) {
+        const auto& g0 = gaps[(k + q) % m];
+        const auto& g1 = gaps[(k + q + 1) % m];
+        seq.push_back(g0.second);
+        double covered = std::fmod(g1.first - (g0.first + g0.second), period);
+        if (covered < 0) covered += period;
+        seq.push_back(covered);
+      }
+      return seq;
+    };
+    auto larger = [&](const std::vector<double>& a, const std::vector<double>& b) {
+      for (std::size_t q = 0; q < a.size() && q < b.size(); ++q)
+        if (std::abs(a[q] - b[q]) > atol) return a[q] > b[q];
+      return false;
+    };
+    std::vector<double> best_seq;
+    for (std::size_t k = 0; k < gaps.size(); ++k) {
+      std::vector<double> seq = sequence(k);
+      if (best_w < 0 || larger(seq, best_seq)) { best_w = gaps[k].second; best_lo = gaps[k].first; best_seq = std::move(seq); }
     }
     const double dth = kTwoPi / ag.divisions;
     double mid = best_lo + 0.5 * best_w;
