@@ -60,14 +60,39 @@ void move_obj(const std::filesystem::path& in, const std::filesystem::path& out,
   }
 }
 
-Json run_mesh(const std::filesystem::path& input, const std::string& tag, const std::vector<std::string>& extra = {}) {
+// `symhex COMMAND input --quiet --out fresh_dir(tag) extra...`: its report.json, and for
+// decompose its emr.json as "_emr".
+Json run_command(const std::string& command, const std::filesystem::path& input, const std::string& tag,
+                 const std::vector<std::string>& extra = {}) {
   const auto out = fresh_dir(tag);
-  std::vector<std::string> args{"mesh", input.string(), "--quiet", "--out", out.string()};
+  std::vector<std::string> args{command, input.string(), "--quiet", "--out", out.string()};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto r = run_symhex(args);
   INFO(input << ": " << r.err);
   REQUIRE(r.exit_code == 0);
-  return Json::parse(read_text(out / "report.json"));
+  Json rep = Json::parse(read_text(out / "report.json"));
+  if (command == "decompose") rep["_emr"] = Json::parse(read_text(out / "emr.json"));
+  return rep;
+}
+
+Json run_mesh(const std::filesystem::path& input, const std::string& tag, const std::vector<std::string>& extra = {}) {
+  return run_command("mesh", input, tag, extra);
+}
+
+Json run_decompose(const std::filesystem::path& input, const std::string& tag, const std::vector<std::string>& extra = {}) {
+  return run_command("decompose", input, tag, extra);
+}
+
+// The report's cells (kind, order, component, volume) are the same.
+void check_same_cell_list(const Json& a, const Json& b) {
+  REQUIRE(b["cells"].size() == a["cells"].size());
+  for (std::size_t i = 0; i < a["cells"].size(); ++i) {
+    INFO("cell " << i);
+    CHECK(b["cells"][i]["kind"] == a["cells"][i]["kind"]);
+    CHECK(b["cells"][i]["order"] == a["cells"][i]["order"]);
+    CHECK(b["cells"][i]["component"] == a["cells"][i]["component"]);
+    CHECK(b["cells"][i]["volume"].get<double>() == Approx(a["cells"][i]["volume"].get<double>()).epsilon(1e-6));
+  }
 }
 
 void check_same_mesh(const Json& a, const Json& b) {
@@ -80,14 +105,7 @@ void check_same_mesh(const Json& a, const Json& b) {
   CHECK(b["check"]["min_scaled_jacobian"].get<double>() ==
         Approx(a["check"]["min_scaled_jacobian"].get<double>()).margin(1e-6));
   CHECK(b["mesh"]["volume"].get<double>() == Approx(a["mesh"]["volume"].get<double>()).epsilon(1e-8));
-  REQUIRE(b["cells"].size() == a["cells"].size());
-  for (std::size_t i = 0; i < a["cells"].size(); ++i) {
-    INFO("cell " << i);
-    CHECK(b["cells"][i]["kind"] == a["cells"][i]["kind"]);
-    CHECK(b["cells"][i]["order"] == a["cells"][i]["order"]);
-    CHECK(b["cells"][i]["component"] == a["cells"][i]["component"]);
-    CHECK(b["cells"][i]["volume"].get<double>() == Approx(a["cells"][i]["volume"].get<double>()).epsilon(1e-6));
-  }
+  check_same_cell_list(a, b);
 }
 
 std::string axis_arg(const Motion& m) {
@@ -152,27 +170,8 @@ TEST_CASE("rigid motion: hub_casing turned about its own axis gives the same mes
 
 namespace {
 
-Json run_decompose(const std::filesystem::path& input, const std::string& tag, const std::vector<std::string>& extra = {}) {
-  const auto out = fresh_dir(tag);
-  std::vector<std::string> args{"decompose", input.string(), "--quiet", "--out", out.string()};
-  args.insert(args.end(), extra.begin(), extra.end());
-  const auto r = run_symhex(args);
-  INFO(input << ": " << r.err);
-  REQUIRE(r.exit_code == 0);
-  Json rep = Json::parse(read_text(out / "report.json"));
-  rep["_emr"] = Json::parse(read_text(out / "emr.json"));
-  return rep;
-}
-
 void check_same_cells(const Json& a, const Json& b) {
-  REQUIRE(b["cells"].size() == a["cells"].size());
-  for (std::size_t i = 0; i < a["cells"].size(); ++i) {
-    INFO("cell " << i);
-    CHECK(b["cells"][i]["kind"] == a["cells"][i]["kind"]);
-    CHECK(b["cells"][i]["order"] == a["cells"][i]["order"]);
-    CHECK(b["cells"][i]["component"] == a["cells"][i]["component"]);
-    CHECK(b["cells"][i]["volume"].get<double>() == Approx(a["cells"][i]["volume"].get<double>()).epsilon(1e-6));
-  }
+  check_same_cell_list(a, b);
   const auto &ga = a["_emr"]["angular_groups"], &gb = b["_emr"]["angular_groups"];
   REQUIRE(ga.size() == gb.size());
   for (std::size_t i = 0; i < ga.size(); ++i) CHECK(ga[i]["divisions"] == gb[i]["divisions"]);

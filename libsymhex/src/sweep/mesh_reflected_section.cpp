@@ -4,23 +4,13 @@
 #include <cmath>
 #include <utility>
 
+#include "detail/point_in_polygon.h"
 #include "sweep/trace_curve_faces.h"
 #include "symhex/core/error.h"
 
 namespace symhex::detail {
 
 namespace {
-
-bool point_in_polygon(const Vec2& q, const std::vector<Vec2>& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
-    if ((p[i].y > q.y) != (p[j].y > q.y)) {
-      const double x = p[j].x + (q.y - p[j].y) * (p[i].x - p[j].x) / (p[i].y - p[j].y);
-      if (q.x < x) in = !in;
-    }
-  }
-  return in;
-}
 
 double distance_to_polygon(const std::vector<Vec2>& p, const Vec2& q) {
   double best = INFINITY;

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "detail/point_in_polygon.h"
 #include "sweep/column_inside.h"
 #include "sweep/mesh_reflected_section.h"
 #include "sweep/trace_curve_faces.h"
@@ -84,17 +85,6 @@ Vec2 area_centroid(const std::vector<Vec2>& p) {
   }
   if (a == 0) return p[0];
   return {cx / (3 * a), cy / (3 * a)};
-}
-
-bool point_in_polygon(const Vec2& q, const std::vector<Vec2>& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
-    if ((p[i].y > q.y) != (p[j].y > q.y)) {
-      const double x = p[j].x + (q.y - p[j].y) * (p[i].x - p[j].x) / (p[i].y - p[j].y);
-      if (q.x < x) in = !in;
-    }
-  }
-  return in;
 }
 
 // Closest point on the closed polygon: returns the arc length of the foot from p[0].
@@ -652,7 +642,7 @@ ColumnMeshResult mesh_column(const Assembly& assembly, const Axis& axis, const C
   for (std::size_t a = 0; a < loops.size(); ++a) {
     double best = INFINITY;
     for (std::size_t b = 0; b < loops.size(); ++b)
-      if (a != b && loops[b].area > loops[a].area && point_in_polygon(loops[a].uv[0], loops[b].uv) &&
+      if (a != b && loops[b].area > loops[a].area && detail::point_in_polygon(loops[a].uv[0], loops[b].uv) &&
           loops[b].area < best) {
         best = loops[b].area;
         loops[a].parent = static_cast<int>(b);
@@ -859,7 +849,7 @@ ColumnMeshResult mesh_column(const Assembly& assembly, const Axis& axis, const C
         poly.insert(poly.end(), p.begin(), p.end() - 1);
       }
       for (std::size_t l = 0; l < loops.size(); ++l)
-        if (loops[l].parent < 0 && point_in_polygon(loops[l].uv[0], poly)) outer.loops.push_back({{loop_curve[l], true}});
+        if (loops[l].parent < 0 && detail::point_in_polygon(loops[l].uv[0], poly)) outer.loops.push_back({{loop_curve[l], true}});
       outer.label = 0;
       outer.name = name + " cross-section face " + std::to_string(f);
       qin.regions.push_back(std::move(outer));
